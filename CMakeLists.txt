@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.20)
+project(Forehand VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FOREHAND_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(FOREHAND_WERROR)
+  # Generated LCM code trips -Wmaybe-uninitialized at -O2 even as a SYSTEM include (PLATFORM.md).
+  add_compile_options(-Werror -Wno-maybe-uninitialized)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(lcmtypes)
+add_subdirectory(lib)
+add_subdirectory(vehicles)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+option(FOREHAND_BENCH "Build the benchmarks in bench/" ON)
+if(FOREHAND_BENCH)
+  add_subdirectory(bench)
+endif()

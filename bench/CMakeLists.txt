@@ -1,0 +1,5 @@
+# Benchmarks (Google Benchmark): printed figures, never run as tests. scripts/bench.sh runs them.
+find_package(benchmark REQUIRED)
+add_executable(bench_alpha alpha_bench.cpp)
+target_link_libraries(bench_alpha PRIVATE forehand_tools benchmark::benchmark)
+target_compile_definitions(bench_alpha PRIVATE FOREHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,140 @@
+#include "host/inprocess_host.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <numeric>
+#include <stdexcept>
+
+namespace forehand::host {
+
+struct InProcessHost::Community {
+  std::string name;
+  std::unique_ptr<lcm::LCM> lcm;
+  std::unique_ptr<lcm::LogFile> log;
+  const clock::SteppedClock* clock = nullptr;
+  int64_t events = 0;
+
+  void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    lcm::LogEvent ev;
+    ev.eventnum = events++;
+    ev.timestamp = clock->utime;
+    ev.channel = channel;
+    ev.datalen = static_cast<int32_t>(rbuf->data_size);
+    ev.data = rbuf->data;
+    log->writeEvent(&ev);
+  }
+};
+
+struct InProcessHost::Slot {
+  std::unique_ptr<app::App> app;
+  std::unique_ptr<app::Bus> bus;
+  Community* community = nullptr;
+  int64_t period_us = 0;
+  AppStats stats;
+};
+
+InProcessHost::InProcessHost() = default;
+InProcessHost::~InProcessHost() = default;
+
+void InProcessHost::add_community(const std::string& name) {
+  for (const auto& c : communities_)
+    if (c->name == name) throw std::invalid_argument("community '" + name + "' added twice");
+  auto c = std::make_unique<Community>();
+  c->name = name;
+  c->lcm = std::make_unique<lcm::LCM>("memq://");
+  if (!c->lcm->good()) throw std::runtime_error("cannot create the memq:// bus for community " + name);
+  c->clock = &clock_;
+  communities_.push_back(std::move(c));
+}
+
+InProcessHost::Community& InProcessHost::community(const std::string& name) {
+  for (auto& c : communities_)
+    if (c->name == name) return *c;
+  throw std::invalid_argument("no community named '" + name + "'");
+}
+
+lcm::LCM& InProcessHost::lcm(const std::string& name) { return *community(name).lcm; }
+
+void InProcessHost::add_app(const std::string& community_name, std::unique_ptr<app::App> a) {
+  if (started_) throw std::logic_error("add_app after run");
+  auto s = std::make_unique<Slot>();
+  s->community = &community(community_name);
+  s->bus = std::make_unique<app::Bus>(*s->community->lcm, community_name);
+  s->bus->set_clock([this] { return clock_.now(); });
+  const double rate = a->rate_hz();
+  if (!(rate > 0)) throw std::invalid_argument(a->kind() + ": rate must be > 0");
+  s->period_us = clock::to_utime(1.0 / rate);
+  a->attach(*s->bus);
+  s->app = std::move(a);
+  slots_.push_back(std::move(s));
+}
+
+std::vector<app::App*> InProcessHost::apps() const {
+  std::vector<app::App*> out;
+  for (const auto& s : slots_) out.push_back(s->app.get());
+  return out;
+}
+
+void InProcessHost::record_logs(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  for (auto& c : communities_) {
+    const auto path = (dir / (c->name + ".lcmlog")).string();
+    c->log = std::make_unique<lcm::LogFile>(path, "w");
+    if (!c->log->good()) throw std::runtime_error("cannot write log file " + path);
+    c->lcm->subscribe(".*", &Community::on_any, c.get());
+  }
+}
+
+void InProcessHost::compute_step() {
+  int64_t step = 0;
+  for (const auto& s : slots_) step = std::gcd(step, s->period_us);
+  step = std::gcd(step, clock::to_utime(kAppcastPeriod));
+  clock_.step_us = step > 0 ? step : 50000;
+}
+
+void InProcessHost::drain() {
+  // Handlers may publish in turn; keep going until every bus is empty.
+  bool any = true;
+  while (any) {
+    any = false;
+    for (auto& c : communities_) {
+      while (c->lcm->handleTimeout(0) > 0) any = true;
+    }
+  }
+}
+
+void InProcessHost::run(double until, const std::function<void(double)>& progress) {
+  if (!started_) {
+    compute_step();
+    started_ = true;
+  }
+  const int64_t end = clock::to_utime(until);
+  const int64_t appcast_us = clock::to_utime(kAppcastPeriod);
+  int64_t next_progress = clock_.utime;
+  while (clock_.utime <= end) {
+    const double t = clock_.now();
+    for (auto& s : slots_) {
+      if (clock_.utime % s->period_us == 0) {
+        s->app->iterate(t);
+        ++s->stats.iterations;
+      }
+      if (clock_.utime % appcast_us == 0 && clock_.utime > 0) {
+        s->bus->publish("APPCAST", make_appcast(*s->app, *s->bus, t, s->stats));
+      }
+    }
+    drain();
+    if (progress && clock_.utime >= next_progress) {
+      progress(t);
+      next_progress += 60'000'000;
+    }
+    clock_.advance();
+  }
+}
+
+void InProcessHost::finish() {
+  for (auto& s : slots_) s->app->finish(clock_.now());
+  drain();
+  for (auto& c : communities_) c->log.reset();
+}
+
+}  // namespace forehand::host

@@ -1,0 +1,60 @@
+#pragma once
+// The in-process host: every app of a mission in one process, one LCM memq:// bus per
+// community, a stepped clock. Deterministic: fixed step (the greatest common divisor of the
+// app periods), apps iterated in the order they were added, and every message published in a
+// step delivered before the next step starts.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/app.hpp"
+#include "clock/clock.hpp"
+#include "host/appcast.hpp"
+
+namespace forehand::host {
+
+class InProcessHost {
+ public:
+  InProcessHost();
+  ~InProcessHost();
+
+  /// Adds a community (an LCM memq bus). Names must be unique.
+  void add_community(const std::string& name);
+  /// Adds an app to a community; apps iterate in the order added.
+  void add_app(const std::string& community, std::unique_ptr<app::App> a);
+  /// Records every message of every community to `<dir>/<community>.lcmlog`, stamped with
+  /// mission time. Call before run().
+  void record_logs(const std::filesystem::path& dir);
+
+  /// Runs from the current time to mission time `until` (seconds). `progress` is called about
+  /// once per simulated minute with the mission time.
+  void run(double until, const std::function<void(double)>& progress = {});
+  /// Calls finish() on every app; closes logs.
+  void finish();
+
+  double now() const { return clock_.now(); }
+  int64_t step_us() const { return clock_.step_us; }
+  /// The bus of a community, e.g. for a test to publish a command or watch a channel.
+  lcm::LCM& lcm(const std::string& community);
+  /// Delivers every queued message on every bus (also used by tests after publishing).
+  void drain();
+  std::vector<app::App*> apps() const;
+
+ private:
+  struct Community;
+  struct Slot;
+  Community& community(const std::string& name);
+  void compute_step();
+
+  clock::SteppedClock clock_;
+  std::vector<std::unique_ptr<Community>> communities_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  bool started_ = false;
+};
+
+}  // namespace forehand::host

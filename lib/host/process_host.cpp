@@ -1,0 +1,93 @@
+#include "host/process_host.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+#include <thread>
+
+#include "host/appcast.hpp"
+
+namespace forehand::host {
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+}  // namespace
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool stop_requested() { return g_stop.load(); }
+
+bool preflight_udpm(const std::string& url, std::string& error) {
+  // LCM's udpm provider runs a multicast self-test while it opens; without a route it fails
+  // and good() is false (PLATFORM.md) - we turn that into the fix instead of a silent bus.
+  lcm::LCM probe(url);
+  if (probe.good()) return true;
+  error = "cannot open LCM bus " + url +
+          ": multicast is not routed on this host. Fix: ip link set lo up && ip route add 224.0.0.0/4 dev lo"
+          " (needs root or CAP_NET_ADMIN; 'scripts/setup.sh' does it when it may)";
+  return false;
+}
+
+int run_process(app::App& a, const ProcessOptions& opt) {
+  install_stop_handlers();
+  lcm::LCM lcm(opt.url);
+  if (!lcm.good()) {
+    std::string error;
+    preflight_udpm(opt.url, error);
+    std::cerr << "forehand-" << a.kind() << ": " << error << "\n";
+    return kExitBus;
+  }
+  const clock::WarpClock clk = opt.clock;
+  app::Bus bus(lcm, opt.community);
+  bus.set_clock([clk] { return clk.now(); });
+  a.attach(bus);
+
+  const double period = 1.0 / a.rate_hz();
+  AppStats stats;
+  double now = clk.now();
+  // Start on the shared grid of iteration times so every run of the same mission lines up.
+  double next_iterate = std::max(0.0, std::ceil(now / period) * period);
+  double next_appcast = std::max(kAppcastPeriod, std::ceil(now / kAppcastPeriod) * kAppcastPeriod);
+  stats.last_report_time = std::max(0.0, now);
+
+  while (!stop_requested()) {
+    now = clk.now();
+    if (now >= opt.duration) break;
+    if (now >= next_iterate) {
+      a.iterate(now);
+      ++stats.iterations;
+      next_iterate += period;
+      // Fell behind by more than a period (CPU starved): skip missed ticks rather than burst.
+      if (next_iterate <= now) next_iterate = std::ceil(now / period) * period + period;
+    }
+    if (now >= next_appcast) {
+      bus.publish("APPCAST", make_appcast(a, bus, now, stats));
+      next_appcast += kAppcastPeriod;
+      if (next_appcast <= now) next_appcast = std::ceil(now / kAppcastPeriod) * kAppcastPeriod + kAppcastPeriod;
+    }
+    const double wake = clk.wall_at(std::min({next_iterate, next_appcast, opt.duration}));
+    double wait_ms = (wake - clock::WarpClock::wall_now()) * 1000.0;
+    wait_ms = std::clamp(wait_ms, 0.0, 100.0);  // wake at least every 100 ms to notice signals
+    if (lcm.handleTimeout(static_cast<int>(std::ceil(wait_ms))) < 0 && !stop_requested() && errno != EINTR) {
+      std::cerr << "forehand-" << a.kind() << ": LCM receive failed on " << opt.url << "\n";
+      break;
+    }
+  }
+  a.finish(clk.now());
+  return kExitOk;
+}
+
+}  // namespace forehand::host

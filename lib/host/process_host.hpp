@@ -1,0 +1,37 @@
+#pragma once
+// The process host: one app in this OS process on a real LCM udpm:// bus, mission time from
+// the wall clock x warp with an epoch shared by every process of the run.
+
+#include <limits>
+#include <string>
+
+#include "app/app.hpp"
+#include "clock/clock.hpp"
+
+namespace forehand::host {
+
+struct ProcessOptions {
+  std::string url;          // udpm://239.255.76.67:<port>?ttl=0
+  std::string community;    // the community's name
+  clock::WarpClock clock;
+  double duration = std::numeric_limits<double>::infinity();  // mission seconds, then exit 0
+};
+
+/// Exit codes of an app process.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitConfig = 2;   // bad mission file or arguments
+inline constexpr int kExitBus = 3;      // the LCM bus could not be opened
+
+/// Opens the bus (failing fast with the exact fix when multicast has no route), runs the app
+/// until SIGINT/SIGTERM or the duration, and returns the exit code.
+int run_process(app::App& a, const ProcessOptions& options);
+
+/// Opens an LCM udpm bus or explains why not: on failure returns false and fills `error`
+/// with the command that fixes a missing multicast route (PLATFORM.md).
+bool preflight_udpm(const std::string& url, std::string& error);
+
+/// Installs SIGINT/SIGTERM handlers that set stop_requested().
+void install_stop_handlers();
+bool stop_requested();
+
+}  // namespace forehand::host

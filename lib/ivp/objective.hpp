@@ -1,0 +1,57 @@
+#pragma once
+// Objective functions over the course x speed grid and the helm's exact solver.
+//
+// MOOS-IvP stores piecewise-linear functions and finds the argmax by branch and bound. Our
+// domain is a small grid (360 x 26 by default), so each function is kept as its values at
+// the grid points: the weighted sum and its argmax are then exact and cost a few
+// microseconds, and behaviors can shape functions any way they like.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "ivp/domain.hpp"
+
+namespace forehand::ivp {
+
+/// Values at every grid point: rows are course indices, columns speed indices.
+using Grid = Eigen::ArrayXXd;
+/// Values along one axis.
+using Line = Eigen::ArrayXd;
+
+/// A behavior's contribution: utilities over the grid, usually in [0,100], and its priority weight.
+struct Objective {
+  std::string source;  // behavior name; also the tie-break order (alphabetical, as in MOOS)
+  double pwt = 100;
+  Grid values;
+};
+
+/// Rescales v linearly onto [lo, hi]; a flat function is returned unchanged.
+Line normalized(const Line& v, double lo, double hi);
+Grid normalized(const Grid& v, double lo, double hi);
+
+/// A course-only function lifted to the grid (constant along speed).
+Grid from_course(const Domain& d, const Line& course_values);
+/// A speed-only function lifted to the grid (constant along course).
+Grid from_speed(const Domain& d, const Line& speed_values);
+
+/// MOOS OF_Coupler: course part normalised to [0, course_pct], speed part to [0, 100 - course_pct],
+/// summed over the grid and normalised to [0, 100].
+Grid couple(const Domain& d, const Line& course_values, const Line& speed_values, double course_pct = 50);
+
+struct Decision {
+  bool ok = false;      // false when no objective had pwt > 0
+  int course_index = 0;
+  int speed_index = 0;
+  double course = 0;    // degrees
+  double speed = 0;     // m/s
+  double utility = 0;   // weighted sum at the chosen point
+};
+
+/// Exact argmax over the grid of sum(pwt_i * f_i). Functions with pwt <= 0 (or NaN) are dropped;
+/// a function whose range exceeds 100 is first normalised to [0, 100] (as IvP's Problem::addOF).
+/// Ties go to the highest flattened index (course-major), mirroring IvP's upper-index rule, so
+/// the result never depends on the order objectives were added.
+Decision solve(const Domain& d, const std::vector<Objective>& objectives);
+
+}  // namespace forehand::ivp

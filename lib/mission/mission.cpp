@@ -1,0 +1,97 @@
+#include "mission/mission.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace forehand::mission {
+
+const VesselSpec* Mission::find(const std::string& vessel) const {
+  for (const auto& v : vessels)
+    if (v.name == vessel) return &v;
+  return nullptr;
+}
+
+namespace {
+
+bool valid_name(const std::string& s) {
+  if (s.empty() || s.size() > 32) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return s != "all" && s != "shoreside";
+}
+
+Mission from_node(const YAML::Node& root, const std::string& file) {
+  Mission m;
+  m.file = file;
+  m.root = root;
+  m.name = std::filesystem::path(file).stem().string();
+  if (!root.IsMap()) {
+    YamlReader(YAML::Node(YAML::NodeType::Map), file, "").fail(root, "", "a mission file must be a mapping", "top-level keys such as name, duration, vessels");
+  }
+  YamlReader top(root, file, "");
+  visit(top, m);
+  if (m.id.empty()) m.id = m.name;
+  const YAML::Node vessels = top.child("vessels");
+  top.child("shoreside");  // claimed here, read by the shoreside apps
+  top.finish();
+  if (!vessels || !vessels.IsSequence() || vessels.size() == 0) {
+    top.fail(vessels, "vessels", "a mission needs at least one vessel", "a list of vessel mappings");
+  }
+  std::set<std::string> names;
+  std::set<int> ports{m.shoreside_port};
+  for (size_t i = 0; i < vessels.size(); ++i) {
+    const YAML::Node vn = vessels[i];
+    VesselSpec s;
+    s.path = "vessels[" + std::to_string(i) + "]";
+    if (!vn.IsMap()) top.fail(vn, s.path, "expected a vessel mapping", "name, port, start, sim, pid, helm, ...");
+    YamlReader r(vn, file, s.path);
+    visit(r, s);
+    s.port = s.port ? s.port : m.shoreside_port + 1 + static_cast<int>(i);
+    read_block(r.child("start"), file, s.path + ".start", s.start);
+    s.sim = r.child("sim");
+    s.pid = r.child("pid");
+    s.helm = r.child("helm");
+    r.finish();
+    if (!valid_name(s.name)) {
+      r.fail(vn["name"], "name", "'" + s.name + "' is not a valid vessel name",
+             "1-32 letters, digits, '_' or '-', not 'all' or 'shoreside'");
+    }
+    if (!names.insert(s.name).second) {
+      r.fail(vn["name"], "name", "duplicate vessel name '" + s.name + "'", "a name used by no other vessel");
+    }
+    if (!ports.insert(s.port).second) {
+      r.fail(vn["port"], "port", "port " + std::to_string(s.port) + " is already used by another community",
+             "a port used by no other vessel or the shoreside");
+    }
+    m.vessels.push_back(std::move(s));
+  }
+  return m;
+}
+
+}  // namespace
+
+Mission parse_mission(const std::string& yaml_text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  return from_node(root, file);
+}
+
+Mission load_mission(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot read the mission file (missing or unreadable)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_mission(ss.str(), path);
+}
+
+std::string udpm_url(const Mission& m, int port) {
+  return "udpm://" + m.multicast_group + ":" + std::to_string(port) + "?ttl=0";
+}
+
+}  // namespace forehand::mission

@@ -1,0 +1,89 @@
+#pragma once
+// The mission file: one YAML document that drives both hosts and every tool.
+// This layer reads the mission-wide keys and each vessel's identity; each app reads its own
+// block (sim:, pid:, helm:) with its own parameter description (vehicles/*/..._config.hpp).
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mission/yaml_fields.hpp"
+
+namespace forehand::mission {
+
+struct Pose {
+  double x = 0;        // m east
+  double y = 0;        // m north
+  double heading = 0;  // compass degrees
+  double speed = 0;    // m/s
+};
+
+template <class V>
+void visit(V& v, Pose& p) {
+  v("x", p.x, "start position, metres east");
+  v("y", p.y, "start position, metres north");
+  v("heading", p.heading, "start heading, compass degrees", Limits::between(0, 360));
+  v("speed", p.speed, "start speed, m/s", Limits::at_least(0));
+}
+
+struct VesselSpec {
+  std::string name;
+  std::string type = "kayak";
+  std::string group;
+  double length = 4;  // m
+  int port = 0;       // LCM multicast port of this vessel's community
+  Pose start;
+  std::string path;   // "vessels[i]", for error messages
+  YAML::Node sim;     // the app blocks, read by the apps themselves
+  YAML::Node pid;
+  YAML::Node helm;
+};
+
+template <class V>
+void visit(V& v, VesselSpec& s) {
+  v("name", s.name, "vessel name, also its community name");
+  v("type", s.type, "platform type for node reports (kayak, ship, ...)");
+  v("group", s.group, "group for comms and collision ignore lists");
+  v("length", s.length, "platform length, metres", Limits::above(0));
+  v("port", s.port, "LCM udpm port of the vessel's community", Limits::between(1024, 65535));
+}
+
+struct Mission {
+  std::string file;               // where it was read from
+  std::string name;               // mission name (defaults to the file's stem)
+  std::string id;                 // mission id; keeps two missions on one network apart
+  double duration = 600;          // mission seconds for run/launch unless overridden
+  int seed = 1;                   // seed of every random draw
+  double warp = 1;                // default warp for launch
+  int shoreside_port = 7600;      // LCM port of the shoreside community
+  std::string multicast_group = "239.255.76.67";
+  std::vector<VesselSpec> vessels;
+  YAML::Node root;                // the document as read
+
+  const VesselSpec* find(const std::string& vessel) const;
+};
+
+template <class V>
+void visit(V& v, Mission& m) {
+  v("name", m.name, "mission name");
+  v("id", m.id, "mission id (defaults to the name)");
+  v("duration", m.duration, "mission seconds to run", Limits::above(0));
+  v("seed", m.seed, "seed of every random draw", Limits::at_least(0));
+  v("warp", m.warp, "time warp for the process host", Limits{0, 1000, true, false});
+  v("shoreside_port", m.shoreside_port, "LCM udpm port of the shoreside community", Limits::between(1024, 65535));
+  v("multicast_group", m.multicast_group, "LCM udpm multicast group");
+}
+
+/// Reads and checks a mission file: YAML syntax, unknown keys, types, ranges, duplicate vessel
+/// names and ports. Throws ConfigError with a one-line message naming file, line and key.
+Mission load_mission(const std::string& path);
+
+/// Parses a mission held in memory; `file` names it in errors.
+Mission parse_mission(const std::string& yaml_text, const std::string& file);
+
+/// "udpm://<group>:<port>?ttl=0": ttl 0 keeps every packet on this host (PLATFORM.md).
+std::string udpm_url(const Mission& m, int port);
+
+}  // namespace forehand::mission

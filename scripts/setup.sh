@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs what Forehand needs from Debian's packages and builds it. Idempotent: a second run
+# installs nothing and rebuilds only what changed.
+#   scripts/setup.sh            install + build into build/
+#   FOREHAND_WERROR=ON scripts/setup.sh   (CI) warnings are errors
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(build-essential cmake pkg-config liblcm-dev liblcm-bin libeigen3-dev cyclonedds-dev cyclonedds-tools
+          libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev iproute2 python3 time)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# LCM udpm needs a multicast route. The default route normally carries it; where there is
+# none (a bare namespace, some CI hosts) route multicast over loopback when we may.
+if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
+  if [ "$(id -u)" -eq 0 ]; then
+    ip link set lo up && ip route add 224.0.0.0/4 dev lo && echo "setup: added multicast route on lo"
+  else
+    echo "setup: no multicast route; udpm apps will fail fast. Fix: sudo ip link set lo up && sudo ip route add 224.0.0.0/4 dev lo" >&2
+  fi
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOREHAND_WERROR="${FOREHAND_WERROR:-OFF}" >/dev/null
+cmake --build build -j2

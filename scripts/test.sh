@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Installs, builds (warnings are errors) and runs every test with CTest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+FOREHAND_WERROR=ON scripts/setup.sh
+cd build
+ctest --output-on-failure -j2 "$@"

@@ -1,0 +1,21 @@
+# Shared helpers for the integration scripts. Each script gets FOREHAND_BIN and FOREHAND_SRC.
+set -euo pipefail
+BIN="${FOREHAND_BIN:?}"
+SRC="${FOREHAND_SRC:?}"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# Re-runs the calling script inside its own network namespace with multicast routed over lo,
+# so udpm traffic of one test never reaches another (PLATFORM.md).
+in_own_netns() {
+  if [ "${FOREHAND_IN_NETNS:-}" != 1 ]; then
+    exec unshare -rn env FOREHAND_IN_NETNS=1 bash "$0" "$@"
+  fi
+  ip link set lo up
+  ip route add 224.0.0.0/4 dev lo
+}
+
+json() {  # json FILE EXPR  -> prints the value of a python expression over the document j
+  python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"
+}

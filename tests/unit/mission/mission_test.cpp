@@ -1,0 +1,352 @@
+#include "mission/mission.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "mission/config_error.hpp"
+#include "mission/fields.hpp"
+#include "vehicles/vessel_apps.hpp"
+
+namespace forehand::mission {
+namespace {
+
+::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << text << "\"\n  does not contain \"" << part << "\"";
+}
+
+// Where a bad mission is caught: by the mission layer itself, or only when the apps read
+// their own blocks (sim:, pid:, helm:) in validate_vessels.
+enum class Stage { parse, validate };
+
+struct BadCase {
+  const char* name;
+  Stage stage;
+  const char* yaml;
+  int line;             // 1-based line the message must name
+  const char* key;      // full key path; "" when the error has none (YAML syntax)
+  const char* problem;  // text right after "<key>: "
+  const char* allowed;  // text after "; allowed: "; "" when the message has no allowed part
+};
+
+// Returns the ConfigError message, or a gtest failure when the stage did not throw one.
+std::string error_of(const BadCase& c, const std::string& file) {
+  Mission m;
+  try {
+    m = parse_mission(c.yaml, file);
+  } catch (const ConfigError& e) {
+    if (c.stage == Stage::parse) return e.what();
+    ADD_FAILURE() << "parse_mission threw, expected only validate_vessels to: " << e.what();
+    return e.what();
+  }
+  if (c.stage == Stage::parse) {
+    ADD_FAILURE() << "parse_mission accepted the mission";
+    return "";
+  }
+  try {
+    vehicles::validate_vessels(m);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "validate_vessels accepted the mission";
+  return "";
+}
+
+class MissionBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(MissionBadInput, MessageNamesFileLineKeyAndAllowed) {
+  const BadCase& c = GetParam();
+  const std::string file = std::string("bad_") + c.name + ".yaml";
+  const std::string msg = error_of(c, file);
+  const std::string where = file + ":" + std::to_string(c.line) + ": ";
+  EXPECT_EQ(msg.rfind(where, 0), 0u) << msg << "\n  does not start with \"" << where << "\"";
+  if (*c.key) {
+    EXPECT_TRUE(contains(msg, where + c.key + ": " + c.problem));
+  } else {
+    EXPECT_TRUE(contains(msg, where + c.problem));
+  }
+  if (*c.allowed) {
+    EXPECT_TRUE(contains(msg, std::string("; allowed: ") + c.allowed));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    MissionTable, MissionBadInput,
+    ::testing::Values(
+        BadCase{"unknown_top_level_key", Stage::parse,
+                "name: t\n"
+                "nmae: t\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "nmae", "unknown key",
+                "name, id, duration, seed, warp, shoreside_port, multicast_group, vessels, shoreside"},
+        BadCase{"unknown_sim_key", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    sim:\n"
+                "      rate: 10\n"
+                "      turn_rat: 70\n",
+                6, "vessels[0].sim.turn_rat", "unknown key",
+                "rate, report_rate, turn_rate, thrust_factor, thrust_map, thrust_reflect, max_acceleration, "
+                "max_deceleration, turn_speed_loss, turn_rate_speed_scaled, full_turn_speed, rotate_speed, "
+                "drift_x, drift_y"},
+        BadCase{"unknown_vessel_key", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    prot: 7601\n",
+                4, "vessels[0].prot", "unknown key", "name, type, group, length, port, start, sim, pid, helm"},
+        BadCase{"duration_not_a_number", Stage::parse,
+                "name: t\n"
+                "duration: \"abc\"\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "duration", "'abc' is not a number", "a number > 0"},
+        BadCase{"port_not_a_whole_number", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    port: 7601.5\n",
+                4, "vessels[0].port", "'7601.5' is not a whole number", "a whole number in [1024, 65535]"},
+        BadCase{"negative_start_speed", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    start: {x: 0, y: -20, heading: 180, speed: -1}\n",
+                4, "vessels[0].start.speed", "-1 is out of range", "a number >= 0"},
+        BadCase{"negative_waypoint_speed", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - type: waypoint\n"
+                "          name: w\n"
+                "          points: [[0, 0], [10, 0]]\n"
+                "          speed: -2\n",
+                9, "vessels[0].helm.behaviors[0].speed", "-2 is out of range", "a number >= 0"},
+        BadCase{"sim_turn_rate_out_of_range", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    sim:\n"
+                "      turn_rate: 150\n",
+                5, "vessels[0].sim.turn_rate", "150 is out of range", "a number in [0, 100]"},
+        BadCase{"duplicate_vessel_name", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "  - name: a\n",
+                4, "vessels[1].name", "duplicate vessel name 'a'", "a name used by no other vessel"},
+        BadCase{"invalid_vessel_name", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: all\n",
+                3, "vessels[0].name", "'all' is not a valid vessel name",
+                "1-32 letters, digits, '_' or '-', not 'all' or 'shoreside'"},
+        BadCase{"duplicate_port", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    port: 7601\n"
+                "  - name: b\n"
+                "    port: 7601\n",
+                6, "vessels[1].port", "port 7601 is already used by another community",
+                "a port used by no other vessel or the shoreside"},
+        BadCase{"port_of_the_shoreside", Stage::parse,
+                "name: t\n"
+                "shoreside_port: 7700\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    port: 7700\n",
+                5, "vessels[0].port", "port 7700 is already used by another community",
+                "a port used by no other vessel or the shoreside"},
+        BadCase{"unknown_behavior_type", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - name: w\n"
+                "          type: wayp\n",
+                7, "vessels[0].helm.behaviors[0].type", "unknown behavior type 'wayp'",
+                "waypoint | return | station_keep"},
+        BadCase{"unknown_behavior_key", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - type: station_keep\n"
+                "          name: s\n"
+                "          inner_radiu: 3\n",
+                8, "vessels[0].helm.behaviors[0].inner_radiu", "unknown key",
+                "type, name, pwt, mode, on_complete, center_activate, point, inner_radius, outer_radius, "
+                "outer_speed, transit_speed"},
+        BadCase{"negative_repeat", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - type: waypoint\n"
+                "          name: w\n"
+                "          points: [[0, 0], [10, 0]]\n"
+                "          repeat: -1\n",
+                9, "vessels[0].helm.behaviors[0].repeat", "'-1' is not a whole number >= 0 or forever",
+                "a whole number >= 0 | forever"},
+        BadCase{"bad_on_complete", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - type: waypoint\n"
+                "          name: w\n"
+                "          points: [[0, 0], [10, 0]]\n"
+                "          on_complete: HOME\n",
+                9, "vessels[0].helm.behaviors[0].on_complete", "'HOME' is not a known value",
+                "one of \"\" | RETURN | STATION | ALLSTOP"},
+        BadCase{"yaml_syntax", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    start: {x: 0, y: -20\n"
+                "duration: 5\n",
+                5, "", "YAML syntax error", ""},
+        BadCase{"empty_vessels", Stage::parse,
+                "name: t\n"
+                "vessels: []\n",
+                2, "vessels", "a mission needs at least one vessel", "a list of vessel mappings"},
+        BadCase{"vessel_not_a_mapping", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - henry\n",
+                3, "vessels[0]", "expected a vessel mapping", "name, port, start, sim, pid, helm"}),
+    [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
+
+TEST(MissionLoad, MissingFileNamesThePath) {
+  const std::string path = ::testing::TempDir() + "forehand_no_such_dir/no_such_mission.yaml";
+  try {
+    load_mission(path);
+    FAIL() << "load_mission accepted a missing file";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(contains(e.what(), path + ": cannot read the mission file"));
+  }
+}
+
+TEST(MissionLoad, NoVesselsKeyAtAll) {
+  try {
+    parse_mission("name: t\nduration: 5\n", "novessels.yaml");
+    FAIL() << "a mission without vessels was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(contains(e.what(), "novessels.yaml:"));
+    EXPECT_TRUE(contains(e.what(), "vessels: a mission needs at least one vessel; allowed: a list of vessel mappings"));
+  }
+}
+
+TEST(MissionLoad, AlphaLoadsAndValidates) {
+  const std::string path = std::string(FOREHAND_SOURCE_DIR) + "/missions/alpha.yaml";
+  const Mission m = load_mission(path);
+  EXPECT_EQ(m.file, path);
+  EXPECT_EQ(m.name, "alpha");
+  EXPECT_EQ(m.id, "alpha");
+  EXPECT_DOUBLE_EQ(m.duration, 1500);
+  EXPECT_EQ(m.seed, 1);
+  EXPECT_EQ(m.shoreside_port, 7600);
+  ASSERT_EQ(m.vessels.size(), 1u);
+  const VesselSpec& v = m.vessels[0];
+  EXPECT_EQ(v.name, "henry");
+  EXPECT_EQ(v.port, 7601);
+  EXPECT_EQ(v.path, "vessels[0]");
+  EXPECT_DOUBLE_EQ(v.start.x, 0);
+  EXPECT_DOUBLE_EQ(v.start.y, -20);
+  EXPECT_DOUBLE_EQ(v.start.heading, 180);
+  EXPECT_TRUE(v.sim.IsMap());
+  EXPECT_TRUE(v.pid.IsMap());
+  EXPECT_TRUE(v.helm.IsMap());
+  EXPECT_EQ(m.find("henry"), &v);
+  EXPECT_EQ(m.find("nobody"), nullptr);
+  EXPECT_NO_THROW(vehicles::validate_vessels(m));
+  EXPECT_EQ(udpm_url(m, v.port), "udpm://239.255.76.67:7601?ttl=0");
+}
+
+TEST(MissionLoad, DefaultsAndPortsByPosition) {
+  const Mission m = parse_mission("vessels:\n  - name: a\n  - name: b\n    port: 7700\n  - name: c\n", "/some/dir/harbor.yaml");
+  EXPECT_EQ(m.name, "harbor");  // the file's stem
+  EXPECT_EQ(m.id, "harbor");    // the name
+  EXPECT_DOUBLE_EQ(m.duration, 600);
+  ASSERT_EQ(m.vessels.size(), 3u);
+  EXPECT_EQ(m.vessels[0].port, 7601);
+  EXPECT_EQ(m.vessels[1].port, 7700);
+  EXPECT_EQ(m.vessels[2].port, 7603);
+  EXPECT_EQ(m.vessels[2].path, "vessels[2]");
+  EXPECT_NO_THROW(vehicles::validate_vessels(m));
+}
+
+// ---------------------------------------------------------------- Limits and Choices
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct LimitsCase {
+  const char* name;
+  Limits lim;
+  const char* text;
+  double inside;
+  double outside;  // NaN: no finite value outside
+};
+
+class MissionLimitsGolden : public ::testing::TestWithParam<LimitsCase> {};
+
+TEST_P(MissionLimitsGolden, DescribeAndContains) {
+  const LimitsCase& c = GetParam();
+  EXPECT_EQ(c.lim.describe(), c.text);
+  EXPECT_TRUE(c.lim.contains(c.inside)) << c.inside;
+  if (!std::isnan(c.outside)) {
+    EXPECT_FALSE(c.lim.contains(c.outside)) << c.outside;
+  }
+  EXPECT_FALSE(c.lim.contains(std::nan(""))) << "NaN is never in range";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    MissionGolden, MissionLimitsGolden,
+    ::testing::Values(LimitsCase{"any", Limits::any(), "a number", -1e300, std::nan("")},
+                      LimitsCase{"at_least_zero", Limits::at_least(0), "a number >= 0", 0.0, -1e-12},
+                      LimitsCase{"above_zero", Limits::above(0), "a number > 0", 1e-12, 0.0},
+                      LimitsCase{"between_closed", Limits::between(0, 100), "a number in [0, 100]", 100.0, 100.0001},
+                      LimitsCase{"between_closed_low_end", Limits::between(0, 100), "a number in [0, 100]", 0.0, -0.0001},
+                      LimitsCase{"open_low", Limits{0, 1000, true, false}, "a number in (0, 1000]", 1000.0, 0.0},
+                      LimitsCase{"open_high", Limits{0, 1, false, true}, "a number in [0, 1)", 0.0, 1.0},
+                      LimitsCase{"fractions", Limits::between(0.5, 2.5), "a number in [0.5, 2.5]", 0.5, 2.51},
+                      LimitsCase{"ports", Limits::between(1024, 65535), "a number in [1024, 65535]", 65535.0, 1023.0},
+                      LimitsCase{"at_most", Limits{-kInf, 5, false, false}, "a number <= 5", 5.0, 5.5},
+                      LimitsCase{"below", Limits{-kInf, 5, false, true}, "a number < 5", -1e300, 5.0},
+                      LimitsCase{"negative_low", Limits::at_least(-1), "a number >= -1", -1.0, -1.5}),
+    [](const ::testing::TestParamInfo<LimitsCase>& p) { return std::string(p.param.name); });
+
+TEST(MissionLimits, InfinityIsInsideOnlyUnboundedSides) {
+  EXPECT_TRUE(Limits::any().contains(kInf));
+  EXPECT_TRUE(Limits::at_least(0).contains(kInf));
+  EXPECT_FALSE(Limits::at_least(0).contains(-kInf));
+  EXPECT_FALSE(Limits::between(0, 1).contains(kInf));
+}
+
+TEST(MissionChoices, DescribeAndContains) {
+  const Choices c{{"exact", "stepped"}};
+  EXPECT_EQ(c.describe(), "one of exact | stepped");
+  EXPECT_TRUE(c.contains("exact"));
+  EXPECT_TRUE(c.contains("stepped"));
+  EXPECT_FALSE(c.contains("Exact"));
+  EXPECT_FALSE(c.contains(""));
+  // An empty allowed value is shown quoted, not as a blank.
+  const Choices with_empty{{"", "RETURN"}};
+  EXPECT_EQ(with_empty.describe(), "one of \"\" | RETURN");
+  EXPECT_TRUE(with_empty.contains(""));
+}
+
+}  // namespace
+}  // namespace forehand::mission

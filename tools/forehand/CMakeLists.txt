@@ -1,0 +1,3 @@
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(forehand ${CLI_SOURCES})
+target_link_libraries(forehand PRIVATE forehand_tools)

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace forehand::cli {
+
+/// Each subcommand registers its options and the function that runs it.
+void add_run(CLI::App& app, int& exit_code);
+void add_launch(CLI::App& app, int& exit_code);
+void add_vessel_commands(CLI::App& app, int& exit_code);
+
+/// Exit codes shared by every subcommand.
+inline constexpr int kOk = 0;
+inline constexpr int kFailed = 1;
+inline constexpr int kUsage = 2;
+
+}  // namespace forehand::cli

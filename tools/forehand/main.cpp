@@ -1,0 +1,28 @@
+// forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop.
+#include <iostream>
+
+#include "host/allocator.hpp"
+#include "tools/forehand/commands.hpp"
+
+int main(int argc, char** argv) {
+  forehand::host::tune_allocator();
+  CLI::App app("forehand - multi-vessel marine autonomy simulation over LCM", "forehand");
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  forehand run missions/alpha.yaml --duration 1200      # in-process host, as fast as the CPU allows\n"
+      "  forehand launch missions/alpha.yaml --warp 10          # real processes over LCM udpm\n"
+      "  forehand deploy --vessel all missions/alpha.yaml       # command a launched mission\n"
+      "Run 'forehand <subcommand> --help' for each one's options.");
+  int exit_code = forehand::cli::kOk;
+  forehand::cli::add_run(app, exit_code);
+  forehand::cli::add_launch(app, exit_code);
+  forehand::cli::add_vessel_commands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : forehand::cli::kUsage;
+  }
+  return exit_code;
+}

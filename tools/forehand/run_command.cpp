@@ -1,0 +1,101 @@
+#include <iostream>
+
+#include "tools/forehand/commands.hpp"
+#include "tools/forehand/mission_args.hpp"
+#include "tools/launcher/launch.hpp"
+#include "tools/launcher/run_inprocess.hpp"
+#include "tools/summary/summary.hpp"
+
+namespace forehand::cli {
+
+namespace {
+struct RunArgs {
+  std::string mission;
+  std::optional<double> duration;
+  std::optional<int> seed;
+  std::optional<double> warp;
+  std::string out;
+  bool quiet = false;
+};
+
+void add_common(CLI::App* sub, RunArgs& a) {
+  sub->add_option("mission", a.mission, "mission file (YAML)")->required();
+  sub->add_option("--duration", a.duration, "mission seconds to run (default: the mission's duration)")->check(CLI::PositiveNumber);
+  sub->add_option("--out", a.out, "run directory (default: runs/<mission>-<host>-<time>)");
+  sub->add_flag("-q,--quiet", a.quiet, "no progress output");
+}
+
+std::optional<tools::RunDir> make_dir(const RunArgs& a, const mission::Mission& m, const std::string& host) {
+  try {
+    return tools::create_run_dir(a.out, m, host);
+  } catch (const std::exception& e) {
+    std::cerr << "forehand: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+}  // namespace
+
+void add_run(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "run a mission on the in-process host (deterministic, as fast as the CPU allows)");
+  add_common(sub, *a);
+  sub->add_option("--seed", a->seed, "seed of every random draw (default: the mission's seed)")->check(CLI::NonNegativeNumber);
+  sub->footer(
+      "Writes a run directory: logs/<community>.lcmlog (LCM log format), mission.yaml, summary.json.\n"
+      "Example:\n  forehand run missions/alpha.yaml --duration 1200 --out runs/alpha1\n"
+      "Exit codes: 0 ok, 1 the run failed, 2 bad mission or arguments.");
+  sub->callback([a, &exit_code] {
+    auto m = load_checked(a->mission, a->duration, a->seed, std::nullopt);
+    if (!m) {
+      exit_code = kUsage;
+      return;
+    }
+    auto dir = make_dir(*a, *m, "inprocess");
+    if (!dir) {
+      exit_code = kFailed;
+      return;
+    }
+    try {
+      tools::InProcessOptions opt;
+      opt.progress = !a->quiet;
+      const auto s = tools::run_inprocess(*m, *dir, opt);
+      std::cout << tools::format_report(s) << "Run directory: " << dir->root.string() << "\n";
+      exit_code = kOk;
+    } catch (const std::exception& e) {
+      std::cerr << "forehand run: " << e.what() << "\n";
+      exit_code = kFailed;
+    }
+  });
+}
+
+void add_launch(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("launch", "launch a mission as real processes over LCM udpm (the live system)");
+  add_common(sub, *a);
+  sub->add_option("--warp", a->warp, "time warp (default: the mission's warp)")->check(CLI::Range(0.01, 1000.0));
+  sub->footer(
+      "Starts lcm-logger per community and forehand-sim, forehand-pid, forehand-helm per vessel (each\n"
+      "vessel in its own process group); stops them all on Ctrl-C, SIGTERM or the end of --duration.\n"
+      "Example:\n  forehand launch missions/alpha.yaml --warp 10 --duration 600\n"
+      "Exit codes: 0 ok, 1 an app died, 2 bad mission or arguments, 3 LCM multicast unavailable.");
+  sub->callback([a, &exit_code] {
+    auto m = load_checked(a->mission, a->duration, std::nullopt, a->warp);
+    if (!m) {
+      exit_code = kUsage;
+      return;
+    }
+    auto dir = make_dir(*a, *m, "process");
+    if (!dir) {
+      exit_code = kFailed;
+      return;
+    }
+    tools::LaunchOptions opt;
+    opt.bin_dir = tools::executable_dir();
+    opt.quiet = a->quiet;
+    nlohmann::json s;
+    exit_code = tools::launch(*m, a->mission, *dir, opt, &s);
+    if (!s.is_null()) std::cout << tools::format_report(s) << "Run directory: " << dir->root.string() << "\n";
+  });
+}
+
+}  // namespace forehand::cli

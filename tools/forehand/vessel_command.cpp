@@ -1,0 +1,125 @@
+// forehand deploy|return|station|allstop: publishes COMMAND and waits for each addressed
+// vessel's COMMAND_ACK. For now on each vessel's own bus; the shoreside path replaces it when
+// the shoreside group exists.
+#include <fhmsg/command_ack_t.hpp>
+#include <fhmsg/command_t.hpp>
+#include <lcm/lcm-cpp.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "host/process_host.hpp"
+#include "tools/forehand/commands.hpp"
+#include "tools/forehand/mission_args.hpp"
+
+namespace forehand::cli {
+
+namespace {
+
+struct CommandArgs {
+  std::string mission;
+  std::string vessel = "all";
+  double timeout = 3.0;
+};
+
+struct AckCollector {
+  std::string mission_id;
+  int64_t sequence = 0;
+  std::map<std::string, fhmsg::command_ack_t> acks;
+  void on_ack(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    fhmsg::command_ack_t a;
+    if (a.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) != static_cast<int>(rbuf->data_size)) return;
+    if (a.mission_id == mission_id && a.sequence == sequence) acks[a.vessel] = a;
+  }
+};
+
+int send(const std::string& verb, const CommandArgs& a) {
+  auto m = load_checked(a.mission, std::nullopt, std::nullopt, std::nullopt);
+  if (!m) return kUsage;
+  std::vector<const mission::VesselSpec*> targets;
+  for (const auto& v : m->vessels)
+    if (a.vessel == "all" || v.name == a.vessel) targets.push_back(&v);
+  if (targets.empty()) {
+    std::cerr << "forehand " << verb << ": " << a.mission << ": no vessel named '" << a.vessel << "'; allowed: all";
+    for (const auto& v : m->vessels) std::cerr << ", " << v.name;
+    std::cerr << "\n";
+    return kUsage;
+  }
+  AckCollector collector;
+  collector.mission_id = m->id;
+  collector.sequence = static_cast<int64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  std::vector<std::unique_ptr<lcm::LCM>> buses;
+  for (const auto* v : targets) {
+    const std::string url = mission::udpm_url(*m, v->port);
+    std::string error;
+    auto bus = std::make_unique<lcm::LCM>(url);
+    if (!bus->good()) {
+      host::preflight_udpm(url, error);
+      std::cerr << "forehand " << verb << ": " << error << "\n";
+      return kFailed;
+    }
+    bus->subscribe("COMMAND_ACK", &AckCollector::on_ack, &collector);
+    buses.push_back(std::move(bus));
+  }
+  fhmsg::command_t c;
+  c.utime = 0;
+  c.mission_id = m->id;
+  c.verb = verb;
+  c.sequence = collector.sequence;
+  c.sender = "forehand-cli-" + std::to_string(getpid());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.timeout);
+  auto next_send = std::chrono::steady_clock::now();
+  // Resend until acknowledged: a vessel's helm is deaf while it is still starting up.
+  while (std::chrono::steady_clock::now() < deadline && collector.acks.size() < targets.size()) {
+    if (std::chrono::steady_clock::now() >= next_send) {
+      for (size_t i = 0; i < targets.size(); ++i) {
+        if (collector.acks.count(targets[i]->name)) continue;
+        c.target = targets[i]->name;
+        buses[i]->publish("COMMAND", &c);
+      }
+      next_send += std::chrono::milliseconds(500);
+    }
+    for (auto& b : buses) b->handleTimeout(10);
+  }
+  int missing = 0;
+  for (const auto* v : targets) {
+    auto it = collector.acks.find(v->name);
+    if (it == collector.acks.end()) {
+      std::cout << "  " << v->name << ": no acknowledgement within " << a.timeout << " s\n";
+      ++missing;
+    } else {
+      std::cout << "  " << v->name << ": " << (it->second.accepted ? "acknowledged" : "rejected") << " " << verb
+                << ", mode " << it->second.mode << "\n";
+    }
+  }
+  std::cout << verb << ": " << (targets.size() - static_cast<size_t>(missing)) << "/" << targets.size() << " acknowledged\n";
+  return missing ? kFailed : kOk;
+}
+
+}  // namespace
+
+void add_vessel_commands(CLI::App& app, int& exit_code) {
+  const std::vector<std::pair<std::string, std::string>> verbs{
+      {"deploy", "DEPLOY: start the mission behaviors (helm to DRIVE, mode ACTIVE:SURVEYING)"},
+      {"return", "RETURN: head home (mode ACTIVE:RETURNING)"},
+      {"station", "STATION: keep station where the vessel is (mode ACTIVE:STATION-KEEPING)"},
+      {"allstop", "ALLSTOP: stop and park the helm (mode INACTIVE)"}};
+  for (const auto& [name, help] : verbs) {
+    auto a = std::make_shared<CommandArgs>();
+    CLI::App* sub = app.add_subcommand(name, help);
+    sub->add_option("mission", a->mission, "mission file of the launched mission")->required();
+    sub->add_option("--vessel", a->vessel, "vessel name, or all")->capture_default_str();
+    sub->add_option("--timeout", a->timeout, "seconds to wait for acknowledgements")->capture_default_str()->check(CLI::PositiveNumber);
+    sub->footer("Example:\n  forehand " + name + " --vessel all missions/alpha.yaml\n"
+                "Exit codes: 0 every addressed vessel acknowledged, 1 some did not, 2 usage error.");
+    std::string verb = name;
+    for (auto& ch : verb) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    sub->callback([a, verb, &exit_code] { exit_code = send(verb, *a); });
+  }
+}
+
+}  // namespace forehand::cli

@@ -1,0 +1,212 @@
+#include "tools/launcher/launch.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+#include <vector>
+
+#include "clock/clock.hpp"
+#include "host/process_host.hpp"
+#include "tools/summary/summary.hpp"
+#include "vehicles/vessel_apps.hpp"
+
+namespace forehand::tools {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Child {
+  std::string group;  // vessel name, or "loggers"
+  std::string app;    // sim, pid, helm, logger
+  pid_t pid = -1;
+  bool running = true;
+  int status = 0;
+  fs::path output;
+  long peak_rss_kb = -1;  // VmHWM just before shutdown
+};
+
+// The kernel's high-water mark of a process's resident memory, in KiB; -1 when unknown.
+long peak_rss_kb(pid_t pid) {
+  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/status").c_str(), "r");
+  if (!f) return -1;
+  char line[256];
+  long kb = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmHWM: %ld kB", &kb) == 1) break;
+  std::fclose(f);
+  return kb;
+}
+
+// Starts argv with stdout and stderr to `output`, in process group `pgid` (0 = a new group).
+pid_t spawn(const std::vector<std::string>& argv, const fs::path& output, pid_t pgid) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    setpgid(0, pgid);
+    const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    const int devnull = open("/dev/null", O_RDONLY);
+    if (devnull >= 0) dup2(devnull, 0);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    std::perror(("exec " + argv[0]).c_str());
+    _exit(127);
+  }
+  setpgid(pid, pgid == 0 ? pid : pgid);  // also here, so the group exists before we signal it
+  return pid;
+}
+
+std::string describe_exit(int status) {
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
+  return "stopped";
+}
+
+void reap(std::vector<Child>& children, bool report, int& died) {
+  for (auto& c : children) {
+    if (!c.running) continue;
+    int status = 0;
+    if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+      c.running = false;
+      c.status = status;
+      if (report) {
+        ++died;
+        std::cerr << "forehand launch: " << c.group << "/" << c.app << " (pid " << c.pid << ") " << describe_exit(status)
+                  << " - see " << c.output.string() << "\n";
+      }
+    }
+  }
+}
+
+// SIGTERM to the apps (or the loggers), SIGKILL to whatever is left after 5 s.
+void stop_all(std::vector<Child>& children, bool loggers) {
+  for (auto& c : children) {
+    if (!c.running || ((c.app == "logger") != loggers)) continue;
+    c.peak_rss_kb = peak_rss_kb(c.pid);
+    kill(c.pid, SIGTERM);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  int ignored = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    reap(children, false, ignored);
+    bool any = false;
+    for (auto& c : children) any = any || (c.running && ((c.app == "logger") == loggers));
+    if (!any) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (auto& c : children) {
+    if (c.running && ((c.app == "logger") == loggers)) {
+      kill(c.pid, SIGKILL);
+      waitpid(c.pid, &c.status, 0);
+      c.running = false;
+    }
+  }
+}
+
+}  // namespace
+
+fs::path executable_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+int launch(const mission::Mission& m, const std::string& mission_file, const RunDir& dir, const LaunchOptions& opt,
+           nlohmann::json* summary_out) {
+  std::string bus_error;
+  if (!host::preflight_udpm(mission::udpm_url(m, m.shoreside_port), bus_error)) {
+    std::cerr << "forehand launch: " << bus_error << "\n";
+    return host::kExitBus;
+  }
+  host::install_stop_handlers();
+  write_mission_as_run(dir, m);
+  const fs::path mission_path = fs::absolute(mission_file);
+
+  std::vector<Child> children;
+  // Loggers first, so the first messages of every app are recorded.
+  std::vector<std::pair<std::string, int>> communities{{"shoreside", m.shoreside_port}};
+  for (const auto& v : m.vessels) communities.emplace_back(v.name, v.port);
+  pid_t logger_group = 0;
+  for (const auto& [name, port] : communities) {
+    Child c{"loggers", "logger", -1, true, 0, dir.apps() / ("logger_" + name + ".log")};
+    c.pid = spawn({"lcm-logger", "-q", "-f", "--flush-interval=200", "--lcm-url=" + mission::udpm_url(m, port) + "&recv_buf_size=4194304",
+                   dir.log_of(name).string()},
+                  c.output, logger_group);
+    if (logger_group == 0) logger_group = c.pid;
+    children.push_back(c);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+
+  // Mission time 0 a little in the future: every app is up and subscribed when it starts.
+  const double wall0 = clock::WarpClock::wall_now() + 1.0;
+  clock::WarpClock clk{0, wall0, m.warp};
+  char wall0_text[64];
+  std::snprintf(wall0_text, sizeof wall0_text, "%.6f", wall0);
+  char warp_text[32];
+  std::snprintf(warp_text, sizeof warp_text, "%g", m.warp);
+  for (const auto& v : m.vessels) {
+    pid_t group = 0;
+    for (const auto* info : vehicles::vessel_apps()) {
+      Child c{v.name, info->kind, -1, true, 0, dir.apps() / (v.name + "_" + info->kind + ".log")};
+      c.pid = spawn({(opt.bin_dir / ("forehand-" + info->kind)).string(), mission_path.string(), "--vessel", v.name,
+                     "--warp", warp_text, "--wall0", wall0_text},
+                    c.output, group);
+      if (c.pid < 0) std::cerr << "forehand launch: cannot start " << v.name << "/" << info->kind << "\n";
+      if (group == 0) group = c.pid;
+      children.push_back(c);
+    }
+  }
+  if (!opt.quiet) {
+    std::cerr << "forehand launch: " << m.vessels.size() << " vessel group(s), " << children.size()
+              << " processes, warp " << m.warp << ", run directory " << dir.root.string() << "\n";
+  }
+
+  int died = 0;
+  double next_progress = 0;
+  const bool tty = isatty(fileno(stderr));
+  while (!host::stop_requested()) {
+    const double t = clk.now();
+    if (t >= m.duration) break;
+    reap(children, true, died);
+    if (!opt.quiet && t >= next_progress) {
+      std::fprintf(stderr, tty ? "\r  mission time %6.0f / %.0f s" : "  mission time %6.0f / %.0f s\n", std::max(0.0, t), m.duration);
+      next_progress = t + (tty ? 10 : m.duration / 4);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (!opt.quiet && tty) std::fprintf(stderr, "\n");
+  const double end_time = std::min(clk.now(), m.duration);
+  stop_all(children, false);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let the loggers flush the tail
+  stop_all(children, true);
+
+  mission::Mission as_run = m;
+  as_run.duration = end_time;
+  nlohmann::json s = summarize_run(dir, as_run, "process");
+  nlohmann::json apps = nlohmann::json::object();
+  for (const auto& c : children) {
+    if (c.app == "logger") continue;
+    apps[c.group + "/" + c.app] = {{"pid", c.pid}, {"exit", describe_exit(c.status)}, {"output", c.output.string()},
+                                      {"peak_rss_mib", static_cast<double>(c.peak_rss_kb) / 1024.0}};
+  }
+  s["apps"] = apps;
+  s["apps_died"] = died;
+  write_file_atomically(dir.summary(), s.dump(2) + "\n");
+  if (summary_out) *summary_out = s;
+  return died ? 1 : 0;
+}
+
+}  // namespace forehand::tools

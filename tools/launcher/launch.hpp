@@ -1,0 +1,27 @@
+#pragma once
+// forehand launch: the mission as real processes. Per vessel, one OS process per app in the
+// vessel's own process group; per community an lcm-logger; one shared mission-time epoch.
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "mission/mission.hpp"
+#include "tools/rundir/run_dir.hpp"
+
+namespace forehand::tools {
+
+struct LaunchOptions {
+  std::filesystem::path bin_dir;  // where forehand-sim, forehand-pid, forehand-helm live
+  bool quiet = false;
+};
+
+/// Runs the mission until its duration, SIGINT or SIGTERM; stops every process it started;
+/// writes summary.json. Returns the exit code (0 ok, 1 an app died, 3 no LCM bus).
+int launch(const mission::Mission& m, const std::string& mission_file, const RunDir& dir, const LaunchOptions& opt,
+           nlohmann::json* summary_out = nullptr);
+
+/// Directory of the running executable (to find the app executables next to it).
+std::filesystem::path executable_dir();
+
+}  // namespace forehand::tools

@@ -1,0 +1,46 @@
+#include "tools/launcher/run_inprocess.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <unistd.h>
+
+#include "host/inprocess_host.hpp"
+#include "tools/summary/summary.hpp"
+#include "vehicles/vessel_apps.hpp"
+
+namespace forehand::tools {
+
+nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt) {
+  host::InProcessHost h;
+  h.add_community("shoreside");
+  for (const auto& v : m.vessels) {
+    h.add_community(v.name);
+    for (const auto* info : vehicles::vessel_apps()) h.add_app(v.name, info->make(m, v));
+  }
+  h.record_logs(dir.logs());
+  write_mission_as_run(dir, m);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const bool tty = isatty(fileno(stderr));
+  double next_line = 0;
+  h.run(m.duration, [&](double t) {
+    if (!opt.progress) return;
+    if (!tty) {  // a log file gets a few whole lines, not carriage returns
+      if (t < next_line) return;
+      next_line = t + m.duration / 4;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::fprintf(stderr, "%s  simulated %6.0f / %.0f s  (%3.0f%%, %.0fx real time)", tty ? "\r" : "", t, m.duration,
+                 100.0 * t / m.duration, wall > 0 ? t / wall : 0.0);
+    if (!tty) std::fprintf(stderr, "\n");
+  });
+  h.finish();
+  if (opt.progress && tty) std::fprintf(stderr, "\n");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  nlohmann::json s = summarize_run(dir, m, "inprocess");
+  s["wall_s"] = wall;
+  s["sim_seconds_per_wall_second"] = wall > 0 ? m.duration / wall : 0.0;
+  write_file_atomically(dir.summary(), s.dump(2) + "\n");
+  return s;
+}
+
+}  // namespace forehand::tools

@@ -1,0 +1,125 @@
+#include "tools/summary/summary.hpp"
+
+#include <fhmsg/helm_state_t.hpp>
+#include <fhmsg/nav_t.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace forehand::tools {
+
+namespace {
+
+struct VesselTally {
+  bool have_nav = false;
+  double last_x = 0, last_y = 0;
+  double distance = 0;
+  double speed_sum = 0;
+  int64_t nav_count = 0;
+  fhmsg::nav_t final;
+  fhmsg::helm_state_t helm;
+  bool have_helm = false;
+  std::string last_mode;
+  nlohmann::json modes = nlohmann::json::array();
+  int64_t events = 0;
+};
+
+template <class T>
+bool decode(const lcm::LogEvent* ev, T& out) {
+  return out.decode(ev->data, 0, ev->datalen) == ev->datalen;
+}
+
+void tally_log(const std::filesystem::path& path, const std::string& vessel, VesselTally& t, nlohmann::json& warnings) {
+  if (!std::filesystem::exists(path)) {
+    warnings.push_back(path.string() + ": missing");
+    return;
+  }
+  lcm::LogFile log(path.string(), "r");
+  if (!log.good()) {
+    warnings.push_back(path.string() + ": cannot be read");
+    return;
+  }
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    ++t.events;
+    if (ev->channel == "NAV") {
+      fhmsg::nav_t n;
+      if (!decode(ev, n) || n.name != vessel) continue;
+      if (t.have_nav) t.distance += std::hypot(n.x - t.last_x, n.y - t.last_y);
+      t.last_x = n.x;
+      t.last_y = n.y;
+      t.have_nav = true;
+      t.speed_sum += n.speed;
+      ++t.nav_count;
+      t.final = n;
+    } else if (ev->channel == "HELM_STATE") {
+      fhmsg::helm_state_t h;
+      if (!decode(ev, h)) continue;
+      t.helm = h;
+      t.have_helm = true;
+      const std::string mode = h.state == "DRIVE" ? h.mode : h.state;
+      if (mode != t.last_mode) {
+        t.modes.push_back({std::round(static_cast<double>(h.utime) / 1e4) / 100.0, mode});
+        t.last_mode = mode;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const std::string& host) {
+  nlohmann::json s;
+  s["mission"] = m.name;
+  s["mission_id"] = m.id;
+  s["host"] = host;
+  s["seed"] = m.seed;
+  s["duration_s"] = m.duration;
+  s["warp"] = host == "process" ? m.warp : 0.0;
+  nlohmann::json warnings = nlohmann::json::array();
+  nlohmann::json vessels = nlohmann::json::object();
+  for (const auto& v : m.vessels) {
+    VesselTally t;
+    tally_log(dir.log_of(v.name), v.name, t, warnings);
+    nlohmann::json j;
+    j["distance_m"] = t.distance;
+    j["waypoints_captured"] = t.have_helm ? t.helm.waypoints_captured : 0;
+    j["laps"] = t.have_helm ? t.helm.laps : 0;
+    j["mean_speed_mps"] = t.nav_count ? t.speed_sum / static_cast<double>(t.nav_count) : 0.0;
+    j["final"] = {{"x", t.final.x}, {"y", t.final.y}, {"heading", t.final.heading}, {"speed", t.final.speed}};
+    j["final_mode"] = t.last_mode;
+    j["modes"] = t.modes;
+    j["nav_samples"] = t.nav_count;
+    j["log_events"] = t.events;
+    if (!t.have_nav) warnings.push_back(v.name + ": no NAV in the log");
+    vessels[v.name] = j;
+  }
+  s["vessels"] = vessels;
+  s["apps"] = nlohmann::json::object();
+  s["encounters"] = nlohmann::json::object();
+  s["warnings"] = warnings;
+  return s;
+}
+
+std::string format_report(const nlohmann::json& s) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(1);
+  os << "Mission " << s["mission"].get<std::string>() << " on the " << s["host"].get<std::string>() << " host, "
+     << s["duration_s"].get<double>() << " s, seed " << s["seed"].get<int>() << "\n";
+  for (const auto& [name, v] : s["vessels"].items()) {
+    os << "  " << name << ": " << v["distance_m"].get<double>() << " m travelled, "
+       << v["waypoints_captured"].get<int>() << " waypoints, " << v["laps"].get<int>() << " laps, mean speed "
+       << v["mean_speed_mps"].get<double>() << " m/s, final (" << v["final"]["x"].get<double>() << ", "
+       << v["final"]["y"].get<double>() << ") hdg " << v["final"]["heading"].get<double>() << ", mode "
+       << v["final_mode"].get<std::string>() << "\n";
+    os << "    modes:";
+    for (const auto& m : v["modes"]) os << "  " << m[0].get<double>() << "s " << m[1].get<std::string>();
+    os << "\n";
+  }
+  for (const auto& w : s["warnings"]) os << "  warning: " << w.get<std::string>() << "\n";
+  return os.str();
+}
+
+}  // namespace forehand::tools

@@ -1,0 +1,11 @@
+# forehand_apps: every app class (linked into the in-process host) plus one executable per app.
+file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS *.cpp)
+list(FILTER APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(forehand_apps STATIC ${APP_SOURCES})
+target_include_directories(forehand_apps PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(forehand_apps PUBLIC forehand_runtime)
+
+foreach(app sim pid helm)
+  add_executable(forehand-${app} ${app}/main.cpp)
+  target_link_libraries(forehand-${app} PRIVATE forehand_apps)
+endforeach()

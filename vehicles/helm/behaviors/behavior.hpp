@@ -1,0 +1,83 @@
+#pragma once
+// The helm's behavior interface. A behavior runs while its mode condition holds and returns an
+// objective over the helm's course x speed grid, or nothing when it has nothing to say.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geom/angles.hpp"
+#include "ivp/objective.hpp"
+#include "mission/fields.hpp"
+
+namespace forehand::vehicles {
+
+/// What every behavior sees of its vessel in one helm iteration.
+struct HelmContext {
+  double now = 0;         // mission seconds
+  geom::Vec2 pos{0, 0};   // ownship position, metres
+  double heading = 0;     // compass degrees
+  double speed = 0;       // m/s
+  geom::Vec2 home{0, 0};  // the vessel's start position
+  const ivp::Domain* domain = nullptr;
+};
+
+/// A shape for viewers (published on VISUAL).
+struct Visual {
+  std::string label;       // e.g. "survey", "next_point"
+  std::string kind;        // polygon | seglist | point | vector
+  bool active = true;
+  std::vector<geom::Vec2> points;
+  bool operator==(const Visual&) const = default;
+};
+
+/// Parameters every behavior has (MOOS IvPBehavior names).
+struct BehaviorCommon {
+  std::string type;
+  std::string name;
+  double pwt = 100;          // priority weight
+  std::string mode;          // the helm mode it runs in, e.g. SURVEYING (matches a ':' field of the mode)
+  std::string on_complete;   // helm command applied when the behavior completes: RETURN, STATION, ALLSTOP or ""
+};
+
+template <class V>
+void visit(V& v, BehaviorCommon& c) {
+  using mission::Limits;
+  v("type", c.type, "behavior type", mission::Choices{{"waypoint", "return", "station_keep"}});
+  v("name", c.name, "behavior name (unique within the helm)");
+  v("pwt", c.pwt, "priority weight", Limits::at_least(0));
+  v("mode", c.mode, "helm mode the behavior runs in (SURVEYING, RETURNING, STATION-KEEPING, or any ':' field)");
+  v("on_complete", c.on_complete, "command the helm applies when the behavior completes",
+    mission::Choices{{"", "RETURN", "STATION", "ALLSTOP"}});
+}
+
+class Behavior {
+ public:
+  explicit Behavior(BehaviorCommon common) : common_(std::move(common)) {}
+  virtual ~Behavior() = default;
+
+  /// One iteration while the mode condition holds; nullopt = nothing to contribute.
+  virtual std::optional<ivp::Grid> run(const HelmContext& ctx) = 0;
+  /// The mode condition turned false after running.
+  virtual void on_idle() {}
+  /// True once, in the iteration where the behavior completed.
+  virtual bool just_completed() { return false; }
+  virtual void status(std::vector<std::string>& lines) const = 0;
+  /// Shapes to show; the helm publishes those that changed.
+  virtual std::vector<Visual> visuals() const { return {}; }
+  virtual int waypoints_reached() const { return 0; }
+  virtual int laps() const { return 0; }
+  /// Non-empty when the behavior cannot produce a safe objective: the helm then stops the vessel.
+  const std::string& error() const { return error_; }
+
+  const BehaviorCommon& common() const { return common_; }
+  const std::string& name() const { return common_.name; }
+
+ protected:
+  std::string error_;
+
+ private:
+  BehaviorCommon common_;
+};
+
+}  // namespace forehand::vehicles

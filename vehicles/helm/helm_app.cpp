@@ -1,0 +1,279 @@
+#include "vehicles/helm/helm_app.hpp"
+
+#include <fhmsg/command_ack_t.hpp>
+#include <fhmsg/desired_t.hpp>
+#include <fhmsg/helm_state_t.hpp>
+#include <fhmsg/nav_t.hpp>
+#include <fhmsg/visual_t.hpp>
+
+#include <sstream>
+
+#include "clock/clock.hpp"
+#include "mission/yaml_fields.hpp"
+#include "vehicles/helm/behaviors/factory.hpp"
+
+namespace forehand::vehicles {
+
+namespace {
+
+ivp::Domain make_domain(const DomainConfig& d, const mission::YamlReader& r, const YAML::Node& at) {
+  ivp::Domain dom;
+  try {
+    dom.course = ivp::Axis::from_step("course", d.course_min, d.course_max, d.course_step);
+    dom.speed = ivp::Axis::from_step("speed", d.speed_min, d.speed_max, d.speed_step);
+  } catch (const std::invalid_argument& e) {
+    r.fail(at, "domain", e.what(), "min <= max and a step that divides max - min");
+  }
+  return dom;
+}
+
+struct ParsedHelm {
+  HelmConfig config;
+  std::vector<std::unique_ptr<Behavior>> behaviors;
+};
+
+ParsedHelm read_helm(const mission::Mission& m, const mission::VesselSpec& v) {
+  ParsedHelm out;
+  const std::string path = v.path + ".helm";
+  const YAML::Node node = v.helm ? v.helm : YAML::Node(YAML::NodeType::Map);
+  mission::YamlReader r(node, m.file, path);
+  if (!node.IsMap()) r.fail(node, "", "expected a mapping", "rate, start_deployed, domain, behaviors");
+  visit(r, out.config);
+  mission::read_block(r.child("domain"), m.file, path + ".domain", out.config.domain);
+  make_domain(out.config.domain, r, node["domain"]);
+  out.behaviors = make_behaviors(r.child("behaviors"), m, v, path + ".behaviors");
+  r.finish();
+  return out;
+}
+
+}  // namespace
+
+HelmApp::HelmApp(const mission::Mission& m, const mission::VesselSpec& vessel, HelmConfig config,
+                 std::vector<std::unique_ptr<Behavior>> behaviors)
+    : App(vessel.name), mission_id_(m.id), config_(config), behaviors_(std::move(behaviors)),
+      was_running_(behaviors_.size(), false), home_(vessel.start.x, vessel.start.y) {
+  domain_.course = ivp::Axis::from_step("course", config_.domain.course_min, config_.domain.course_max, config_.domain.course_step);
+  domain_.speed = ivp::Axis::from_step("speed", config_.domain.speed_min, config_.domain.speed_max, config_.domain.speed_step);
+  ctx_.domain = &domain_;
+  ctx_.home = home_;
+  if (config_.start_deployed) apply("DEPLOY");
+}
+
+void HelmApp::on_attach(app::Bus& bus) {
+  bus.subscribe<fhmsg::nav_t>("NAV", [this](const fhmsg::nav_t& n) {
+    ctx_.pos = {n.x, n.y};
+    ctx_.heading = n.heading;
+    ctx_.speed = n.speed;
+    nav_ok_ = true;
+  });
+  bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) { on_command(c); });
+}
+
+bool HelmApp::apply(const std::string& verb) {
+  if (verb == "DEPLOY") {
+    drive_ = deployed_ = true;
+    returning_ = station_ = false;
+  } else if (verb == "RETURN") {
+    if (!deployed_) drive_ = deployed_ = true;
+    returning_ = true;
+    station_ = false;
+  } else if (verb == "STATION") {
+    if (!deployed_) drive_ = deployed_ = true;
+    station_ = true;
+  } else if (verb == "ALLSTOP") {
+    drive_ = deployed_ = returning_ = station_ = false;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void HelmApp::on_command(const fhmsg::command_t& c) {
+  if (c.mission_id != mission_id_) return;  // another mission's command: not ours to answer
+  if (c.target != "all" && c.target != node()) return;
+  ++commands_;
+  fhmsg::command_ack_t ack;
+  ack.utime = clock::to_utime(bus().now());
+  ack.mission_id = mission_id_;
+  ack.vessel = node();
+  ack.verb = c.verb;
+  ack.sequence = c.sequence;
+  ack.sender = c.sender;
+  ack.accepted = apply(c.verb);
+  ack.mode = mode();
+  bus().publish("COMMAND_ACK", ack);
+}
+
+std::string HelmApp::mode() const {
+  if (!deployed_) return "INACTIVE";
+  if (station_) return "ACTIVE:STATION-KEEPING";
+  if (returning_) return "ACTIVE:RETURNING";
+  return "ACTIVE:SURVEYING";
+}
+
+bool HelmApp::mode_matches(const std::string& mode, const std::string& condition) {
+  if (condition.empty() || condition == mode) return true;
+  // MOOS "==" field match: the condition is a run of ':'-separated fields of the mode.
+  const std::string padded = ":" + mode + ":";
+  return padded.find(":" + condition + ":") != std::string::npos;
+}
+
+void HelmApp::iterate(double now) {
+  if (start_time_ < 0) start_time_ = now;
+  ctx_.now = now;
+  active_.clear();
+  std::string reason = "clear";
+  if (!drive_) {
+    reason = "ManualOverride";
+  } else if (!nav_ok_) {
+    reason = "NoNav";
+  } else if (now - start_time_ < config_.startup_delay) {
+    reason = "Starting";
+  }
+  if (reason != "clear") {
+    allstop_ = reason;
+    publish_desired(now, 0, 0, true);
+    publish_state(now);
+    return;
+  }
+
+  const std::string m = mode();
+  std::vector<ivp::Objective> objectives;
+  std::vector<std::string> completions;
+  std::string error;
+  for (size_t i = 0; i < behaviors_.size(); ++i) {
+    Behavior& b = *behaviors_[i];
+    const bool runs = mode_matches(m, b.common().mode);
+    if (!runs) {
+      if (was_running_[i]) b.on_idle();
+      was_running_[i] = false;
+      continue;
+    }
+    was_running_[i] = true;
+    auto grid = b.run(ctx_);
+    if (!b.error().empty()) error = b.name() + ": " + b.error();
+    if (b.just_completed() && !b.common().on_complete.empty()) completions.push_back(b.common().on_complete);
+    if (grid && b.common().pwt > 0) {
+      objectives.push_back({b.name(), b.common().pwt, std::move(*grid)});
+      active_.push_back(b.name());
+    }
+  }
+
+  const ivp::Decision d = error.empty() ? ivp::solve(domain_, objectives) : ivp::Decision{};
+  if (!error.empty()) {
+    allstop_ = "BehaviorError: " + error;
+    publish_desired(now, 0, 0, true);
+  } else if (!d.ok) {
+    // pHelmIvP tolerates one empty iteration (e.g. between two behaviors) before stopping.
+    allstop_ = ++empty_iterations_ > 1 ? "NothingToDo" : "IncompleteOrEmptyDecision";
+    if (empty_iterations_ > 1) publish_desired(now, 0, 0, true);
+  } else {
+    empty_iterations_ = 0;
+    allstop_ = "clear";
+    publish_desired(now, d.course, d.speed, false);
+  }
+  for (const auto& verb : completions) apply(verb);
+  publish_state(now);
+  publish_visuals(now);
+}
+
+void HelmApp::publish_desired(double now, double heading, double speed, bool allstop) {
+  desired_heading_ = heading;
+  desired_speed_ = speed;
+  fhmsg::desired_t d;
+  d.utime = clock::to_utime(now);
+  d.heading = heading;
+  d.speed = speed;
+  d.allstop = allstop;
+  bus().publish("DESIRED", d);
+}
+
+void HelmApp::publish_state(double now) {
+  fhmsg::helm_state_t s;
+  s.utime = clock::to_utime(now);
+  s.state = drive_ ? "DRIVE" : "PARK";
+  s.mode = mode();
+  s.allstop = allstop_;
+  s.active = active_;
+  s.num_active = static_cast<int32_t>(active_.size());
+  s.waypoints_captured = 0;
+  s.laps = 0;
+  for (const auto& b : behaviors_) {
+    s.waypoints_captured += b->waypoints_reached();
+    s.laps += b->laps();
+  }
+  s.desired_heading = desired_heading_;
+  s.desired_speed = desired_speed_;
+  bus().publish("HELM_STATE", s);
+}
+
+void HelmApp::publish_visuals(double now) {
+  // Only changes go out: viewers keep the last shape per (behavior, label).
+  for (const auto& b : behaviors_) {
+    for (const Visual& v : b->visuals()) {
+      const std::string key = b->name() + "/" + v.label;
+      auto it = posted_visuals_.find(key);
+      if (it != posted_visuals_.end() && it->second == v) continue;
+      if (it == posted_visuals_.end() && !v.active) continue;
+      posted_visuals_[key] = v;
+      fhmsg::visual_t m;
+      m.utime = clock::to_utime(now);
+      m.vessel = node();
+      m.source = b->name();
+      m.label = v.label;
+      m.kind = v.kind;
+      m.active = v.active;
+      m.n = static_cast<int32_t>(v.points.size());
+      for (const auto& p : v.points) {
+        m.xs.push_back(p.x());
+        m.ys.push_back(p.y());
+      }
+      bus().publish("VISUAL", m);
+    }
+  }
+}
+
+void HelmApp::report(app::Report& out) const {
+  out.lines.push_back(std::string("state: ") + (drive_ ? "DRIVE" : "PARK") + "  mode: " + mode() + "  allstop: " + allstop_);
+  std::ostringstream os;
+  os << "decision: heading=" << desired_heading_ << " speed=" << desired_speed_ << "  domain: course "
+     << domain_.course.n << " x speed " << domain_.speed.n;
+  out.lines.push_back(os.str());
+  std::string act = "active:";
+  for (const auto& a : active_) act += " " + a;
+  out.lines.push_back(act);
+  for (const auto& b : behaviors_) b->status(out.lines);
+  if (!nav_ok_) out.warnings.push_back("no NAV received yet");
+  if (allstop_.rfind("BehaviorError", 0) == 0) out.warnings.push_back(allstop_);
+}
+
+const app::AppInfo& HelmApp::info() {
+  static const app::AppInfo i{
+      "helm",
+      "pHelmIvP",
+      "behavior-based multi-objective helm over course x speed",
+      {{"NAV", "fhmsg.nav_t", "ownship pose", "x=12.3 y=-40 heading=181.5 speed=2"},
+       {"COMMAND", "fhmsg.command_t", "DEPLOY / RETURN / STATION / ALLSTOP for this vessel or all",
+        "mission_id=alpha target=all verb=DEPLOY sequence=1"}},
+      {{"DESIRED", "fhmsg.desired_t", "decision every iteration (allstop=true when not driving)", "heading=90 speed=2 allstop=false"},
+       {"HELM_STATE", "fhmsg.helm_state_t", "state, mode, all-stop reason, active behaviors, waypoint totals",
+        "state=DRIVE mode=ACTIVE:SURVEYING allstop=clear active=[waypt_survey]"},
+       {"COMMAND_ACK", "fhmsg.command_ack_t", "acknowledgement of each command addressed to this vessel",
+        "vessel=henry verb=DEPLOY sequence=1 accepted=true mode=ACTIVE:SURVEYING"},
+       {"VISUAL", "fhmsg.visual_t", "behavior shapes when they change", "source=waypt_survey label=route kind=seglist"}},
+      [](std::ostream& os) {
+        os << "vessels:\n  - name: henry\n    helm:\n";
+        mission::print_example(os, 6, HelmConfig{});
+        os << "      domain:\n";
+        mission::print_example(os, 8, DomainConfig{});
+        os << "      behaviors:\n";
+        print_behavior_examples(os, 8);
+      },
+      [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
+        ParsedHelm h = read_helm(m, v);
+        return std::make_unique<HelmApp>(m, v, h.config, std::move(h.behaviors));
+      }};
+  return i;
+}
+
+}  // namespace forehand::vehicles

@@ -1,0 +1,68 @@
+#pragma once
+// forehand-helm (pHelmIvP): behavior-based multi-objective helm. Each iteration every behavior
+// whose mode matches returns an objective over course x speed with its priority weight; the
+// helm takes the exact argmax of the weighted sum and publishes it on DESIRED.
+// Modes follow the MOOS convention: INACTIVE until DEPLOY, then ACTIVE:SURVEYING,
+// ACTIVE:RETURNING (RETURN) or ACTIVE:STATION-KEEPING (STATION); ALLSTOP parks the helm.
+
+#include <fhmsg/command_t.hpp>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "app/app.hpp"
+#include "vehicles/helm/behaviors/behavior.hpp"
+#include "vehicles/helm/helm_config.hpp"
+
+namespace forehand::vehicles {
+
+class HelmApp : public app::App {
+ public:
+  HelmApp(const mission::Mission& m, const mission::VesselSpec& vessel, HelmConfig config,
+          std::vector<std::unique_ptr<Behavior>> behaviors);
+  static const app::AppInfo& info();
+
+  void iterate(double now) override;
+  double rate_hz() const override { return config_.rate; }
+  std::string kind() const override { return "helm"; }
+  void report(app::Report& out) const override;
+
+  /// Applies a command verb (DEPLOY, RETURN, STATION, ALLSTOP); false when the verb is unknown.
+  bool apply(const std::string& verb);
+  std::string mode() const;
+  bool driving() const { return drive_; }
+
+ protected:
+  void on_attach(app::Bus& bus) override;
+
+ private:
+  void on_command(const fhmsg::command_t& c);
+  void publish_desired(double now, double heading, double speed, bool allstop);
+  void publish_state(double now);
+  void publish_visuals(double now);
+  static bool mode_matches(const std::string& mode, const std::string& condition);
+
+  std::string mission_id_;
+  HelmConfig config_;
+  ivp::Domain domain_;
+  std::vector<std::unique_ptr<Behavior>> behaviors_;
+  std::vector<bool> was_running_;
+  geom::Vec2 home_;
+
+  bool drive_ = false;        // DRIVE vs PARK
+  bool deployed_ = false;
+  bool returning_ = false;
+  bool station_ = false;
+  bool nav_ok_ = false;
+  double start_time_ = -1;
+  HelmContext ctx_;
+  std::string allstop_ = "clear";
+  int empty_iterations_ = 0;
+  std::vector<std::string> active_;
+  double desired_heading_ = 0, desired_speed_ = 0;
+  std::map<std::string, Visual> posted_visuals_;
+  int64_t commands_ = 0;
+};
+
+}  // namespace forehand::vehicles

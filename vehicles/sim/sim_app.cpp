@@ -1,0 +1,125 @@
+#include "vehicles/sim/sim_app.hpp"
+
+#include <fhmsg/nav_t.hpp>
+#include <fhmsg/node_report_t.hpp>
+
+#include <iostream>
+#include <sstream>
+
+#include "clock/clock.hpp"
+#include "mission/yaml_fields.hpp"
+
+namespace forehand::vehicles {
+
+namespace {
+std::string fixed(double v, int decimals) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(decimals);
+  os << v;
+  return os.str();
+}
+
+SimConfig read_config(const mission::Mission& m, const mission::VesselSpec& v) {
+  SimConfig c;
+  mission::read_block(v.sim, m.file, v.path + ".sim", c);
+  for (const auto& p : c.thrust_map) c.model.thrust_map.emplace_back(p.x(), p.y());
+  try {
+    marine::validate(c.model);
+  } catch (const std::invalid_argument& e) {
+    mission::YamlReader(v.sim ? v.sim : YAML::Node(YAML::NodeType::Map), m.file, v.path + ".sim")
+        .fail(v.sim, "", e.what(), "see forehand-sim --example");
+  }
+  return c;
+}
+}  // namespace
+
+SimApp::SimApp(const mission::VesselSpec& vessel, SimConfig config)
+    : App(vessel.name), vessel_(vessel), config_(std::move(config)) {
+  state_.x = vessel.start.x;
+  state_.y = vessel.start.y;
+  state_.heading = vessel.start.heading;
+  state_.speed = vessel.start.speed;
+}
+
+void SimApp::on_attach(app::Bus& bus) {
+  bus.subscribe<fhmsg::actuation_t>("ACTUATION", [this](const fhmsg::actuation_t& m) {
+    act_.rudder = m.rudder;
+    act_.thrust = m.thrust;
+    ++actuations_;
+  });
+  bus.subscribe<fhmsg::helm_state_t>("HELM_STATE", [this](const fhmsg::helm_state_t& m) {
+    helm_mode_ = m.state == "DRIVE" ? m.mode : m.state;
+    helm_allstop_ = m.allstop;
+  });
+}
+
+void SimApp::iterate(double now) {
+  if (last_time_ >= 0 && now > last_time_) state_ = marine::propagate(config_.model, state_, act_, now - last_time_);
+  last_time_ = now;
+
+  fhmsg::nav_t nav;
+  nav.utime = clock::to_utime(now);
+  nav.name = vessel_.name;
+  nav.x = state_.x;
+  nav.y = state_.y;
+  nav.heading = state_.heading;
+  nav.speed = state_.speed;
+  nav.rudder = act_.rudder;
+  nav.thrust = act_.thrust;
+  bus().publish("NAV", nav);
+
+  if (now + 1e-9 >= next_report_) {
+    publish_node_report(now);
+    next_report_ += 1.0 / config_.report_rate;
+    if (next_report_ <= now) next_report_ = now + 1.0 / config_.report_rate;
+  }
+}
+
+void SimApp::publish_node_report(double now) {
+  fhmsg::node_report_t r;
+  r.utime = clock::to_utime(now);
+  r.name = vessel_.name;
+  r.type = vessel_.type;
+  r.group = vessel_.group;
+  r.x = state_.x;
+  r.y = state_.y;
+  r.heading = state_.heading;
+  r.speed = state_.speed;
+  r.length = vessel_.length;
+  r.mode = helm_mode_;
+  r.allstop = helm_allstop_;
+  r.index = report_index_++;
+  bus().publish("NODE_REPORT_LOCAL", r);
+}
+
+void SimApp::report(app::Report& out) const {
+  out.lines.push_back("pose: x=" + fixed(state_.x, 2) + " y=" + fixed(state_.y, 2) + " hdg=" + fixed(state_.heading, 1) +
+                      " spd=" + fixed(state_.speed, 2));
+  out.lines.push_back("actuation: rudder=" + fixed(act_.rudder, 1) + " thrust=" + fixed(act_.thrust, 1) +
+                      " (" + std::to_string(actuations_) + " received)");
+  out.lines.push_back("node reports: " + std::to_string(report_index_) + ", helm mode " + helm_mode_);
+  if (actuations_ == 0 && last_time_ > 5) out.warnings.push_back("no ACTUATION received yet");
+}
+
+const app::AppInfo& SimApp::info() {
+  static const app::AppInfo i{
+      "sim",
+      "uSimMarine + pNodeReporter",
+      "vessel kinematics from rudder and thrust; publishes NAV and node reports",
+      {{"ACTUATION", "fhmsg.actuation_t", "rudder and thrust from the controller", "rudder=12.5 thrust=40"},
+       {"HELM_STATE", "fhmsg.helm_state_t", "helm mode for the node report", "state=DRIVE mode=ACTIVE:SURVEYING"}},
+      {{"NAV", "fhmsg.nav_t", "pose every iteration", "name=henry x=12.3 y=-40 heading=181.5 speed=2"},
+       {"NODE_REPORT_LOCAL", "fhmsg.node_report_t", "node report at report_rate",
+        "name=henry type=kayak x=12.3 y=-40 heading=181.5 speed=2 mode=ACTIVE:SURVEYING"}},
+      [](std::ostream& os) {
+        os << "vessels:\n  - name: henry\n    port: 7601\n    start: {x: 0, y: -20, heading: 180, speed: 0}\n    sim:\n";
+        mission::print_example(os, 6, SimConfig{});
+      },
+      [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
+        return std::make_unique<SimApp>(v, read_config(m, v));
+      }};
+  return i;
+}
+
+}  // namespace forehand::vehicles
