@@ -5,6 +5,7 @@
 
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,20 @@ void read_block(const YAML::Node& node, const std::string& file, const std::stri
   YamlReader reader(node ? node : YAML::Node(YAML::NodeType::Map), file, path);
   visit(reader, params);
   reader.finish();
+}
+
+/// read_block, then `check(params)` for rules across fields; a std::invalid_argument from the
+/// check becomes a ConfigError at the block, pointing the user at `hint`.
+template <class P, class Check>
+P read_checked_block(const YAML::Node& node, const std::string& file, const std::string& path, P params, Check check,
+                     const std::string& hint) {
+  read_block(node, file, path, params);
+  try {
+    check(params);
+  } catch (const std::invalid_argument& e) {
+    YamlReader(node ? node : YAML::Node(YAML::NodeType::Map), file, path).fail(node, "", e.what(), hint);
+  }
+  return params;
 }
 
 template <class P>

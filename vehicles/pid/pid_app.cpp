@@ -13,15 +13,9 @@ namespace forehand::vehicles {
 
 namespace {
 PidConfig read_config(const mission::Mission& m, const mission::VesselSpec& v) {
-  PidConfig c;
-  mission::read_block(v.pid, m.file, v.path + ".pid", c);
-  try {
-    marine::validate(c.params);
-  } catch (const std::invalid_argument& e) {
-    mission::YamlReader(v.pid ? v.pid : YAML::Node(YAML::NodeType::Map), m.file, v.path + ".pid")
-        .fail(v.pid, "", e.what(), "see forehand-pid --example");
-  }
-  return c;
+  return mission::read_checked_block(
+      v.pid, m.file, v.path + ".pid", PidConfig{}, [](const PidConfig& c) { marine::validate(c.params); },
+      "see forehand-pid --example");
 }
 }  // namespace
 

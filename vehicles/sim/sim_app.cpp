@@ -21,16 +21,13 @@ std::string fixed(double v, int decimals) {
 }
 
 SimConfig read_config(const mission::Mission& m, const mission::VesselSpec& v) {
-  SimConfig c;
-  mission::read_block(v.sim, m.file, v.path + ".sim", c);
-  for (const auto& p : c.thrust_map) c.model.thrust_map.emplace_back(p.x(), p.y());
-  try {
-    marine::validate(c.model);
-  } catch (const std::invalid_argument& e) {
-    mission::YamlReader(v.sim ? v.sim : YAML::Node(YAML::NodeType::Map), m.file, v.path + ".sim")
-        .fail(v.sim, "", e.what(), "see forehand-sim --example");
-  }
-  return c;
+  return mission::read_checked_block(
+      v.sim, m.file, v.path + ".sim", SimConfig{},
+      [](SimConfig& c) {
+        for (const auto& p : c.thrust_map) c.model.thrust_map.emplace_back(p.x(), p.y());
+        marine::validate(c.model);
+      },
+      "see forehand-sim --example");
 }
 }  // namespace
 

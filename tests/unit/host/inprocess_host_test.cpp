@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "app/app.hpp"
 #include "clock/clock.hpp"
 
@@ -98,7 +100,8 @@ struct ScratchDir {
   fs::path path;
   explicit ScratchDir(const std::string& name) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::path(::testing::TempDir()) / ("forehand_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + name);
+    path = fs::path(::testing::TempDir()) /
+           ("forehand_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name() + "_" + name);
     fs::remove_all(path);
     fs::create_directories(path);
   }
