@@ -2,6 +2,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -63,7 +64,8 @@ void InProcessHost::add_app(const std::string& community_name, std::unique_ptr<a
   s->bus->set_clock([this] { return clock_.now(); });
   const double rate = a->rate_hz();
   if (!(rate > 0)) throw std::invalid_argument(a->kind() + ": rate must be > 0");
-  s->period_us = clock::to_utime(1.0 / rate);
+  // Periods are whole milliseconds: a rate such as 3 Hz would otherwise make the gcd step 1 us.
+  s->period_us = std::max<int64_t>(1000, (clock::to_utime(1.0 / rate) + 500) / 1000 * 1000);
   a->attach(*s->bus);
   s->app = std::move(a);
   slots_.push_back(std::move(s));

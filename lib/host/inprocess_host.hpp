@@ -1,8 +1,8 @@
 #pragma once
 // The in-process host: every app of a mission in one process, one LCM memq:// bus per
 // community, a stepped clock. Deterministic: fixed step (the greatest common divisor of the
-// app periods), apps iterated in the order they were added, and every message published in a
-// step delivered before the next step starts.
+// app periods, each rounded to whole milliseconds), apps iterated in the order they were
+// added, and every message published in a step delivered before the next step starts.
 
 #include <lcm/lcm-cpp.hpp>
 

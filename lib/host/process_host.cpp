@@ -35,19 +35,21 @@ bool preflight_udpm(const std::string& url, std::string& error) {
   // and good() is false (PLATFORM.md) - we turn that into the fix instead of a silent bus.
   lcm::LCM probe(url);
   if (probe.good()) return true;
-  error = "cannot open LCM bus " + url +
+  error = udpm_failure_message(url);
+  return false;
+}
+
+std::string udpm_failure_message(const std::string& url) {
+  return "cannot open LCM bus " + url +
           ": multicast is not routed on this host. Fix: ip link set lo up && ip route add 224.0.0.0/4 dev lo"
           " (needs root or CAP_NET_ADMIN; 'scripts/setup.sh' does it when it may)";
-  return false;
 }
 
 int run_process(app::App& a, const ProcessOptions& opt) {
   install_stop_handlers();
   lcm::LCM lcm(opt.url);
   if (!lcm.good()) {
-    std::string error;
-    preflight_udpm(opt.url, error);
-    std::cerr << "forehand-" << a.kind() << ": " << error << "\n";
+    std::cerr << "forehand-" << a.kind() << ": " << udpm_failure_message(opt.url) << "\n";
     return kExitBus;
   }
   const clock::WarpClock clk = opt.clock;

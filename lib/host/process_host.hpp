@@ -29,6 +29,8 @@ int run_process(app::App& a, const ProcessOptions& options);
 /// Opens an LCM udpm bus or explains why not: on failure returns false and fills `error`
 /// with the command that fixes a missing multicast route (PLATFORM.md).
 bool preflight_udpm(const std::string& url, std::string& error);
+/// The one-line explanation and fix for a udpm bus that failed to open.
+std::string udpm_failure_message(const std::string& url);
 
 /// Installs SIGINT/SIGTERM handlers that set stop_requested().
 void install_stop_handlers();

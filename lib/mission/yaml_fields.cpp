@@ -87,7 +87,8 @@ void YamlReader::fail(const YAML::Node& at, const std::string& key, const std::s
   std::string where = file_;
   const YAML::Mark m = at.IsDefined() ? at.Mark() : node_.Mark();
   if (m.line >= 0) where += ":" + std::to_string(m.line + 1);
-  std::string msg = where + ": " + key_path(key) + ": " + problem;
+  const std::string kp = key_path(key);
+  std::string msg = where + ": " + (kp.empty() ? "" : kp + ": ") + problem;  // the root has no key path
   if (!allowed.empty()) msg += "; allowed: " + allowed;
   throw ConfigError(msg);
 }

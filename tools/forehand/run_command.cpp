@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "host/process_host.hpp"
 #include "tools/forehand/commands.hpp"
 #include "tools/forehand/mission_args.hpp"
 #include "tools/launcher/launch.hpp"
@@ -82,6 +83,13 @@ void add_launch(CLI::App& app, int& exit_code) {
     auto m = load_checked(a->mission, a->duration, std::nullopt, a->warp);
     if (!m) {
       exit_code = kUsage;
+      return;
+    }
+    // No run directory for a launch that cannot start: check the bus first.
+    std::string bus_error;
+    if (!host::preflight_udpm(mission::udpm_url(*m, m->shoreside_port), bus_error)) {
+      std::cerr << "forehand launch: " << bus_error << "\n";
+      exit_code = 3;
       return;
     }
     auto dir = make_dir(*a, *m, "process");

@@ -55,11 +55,9 @@ int send(const std::string& verb, const CommandArgs& a) {
   std::vector<std::unique_ptr<lcm::LCM>> buses;
   for (const auto* v : targets) {
     const std::string url = mission::udpm_url(*m, v->port);
-    std::string error;
     auto bus = std::make_unique<lcm::LCM>(url);
     if (!bus->good()) {
-      host::preflight_udpm(url, error);
-      std::cerr << "forehand " << verb << ": " << error << "\n";
+      std::cerr << "forehand " << verb << ": " << host::udpm_failure_message(url) << "\n";
       return kFailed;
     }
     bus->subscribe("COMMAND_ACK", &AckCollector::on_ack, &collector);

@@ -126,11 +126,6 @@ fs::path executable_dir() {
 
 int launch(const mission::Mission& m, const std::string& mission_file, const RunDir& dir, const LaunchOptions& opt,
            nlohmann::json* summary_out) {
-  std::string bus_error;
-  if (!host::preflight_udpm(mission::udpm_url(m, m.shoreside_port), bus_error)) {
-    std::cerr << "forehand launch: " << bus_error << "\n";
-    return host::kExitBus;
-  }
   host::install_stop_handlers();
   write_mission_as_run(dir, m);
   const fs::path mission_path = fs::absolute(mission_file);

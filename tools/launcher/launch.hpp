@@ -17,7 +17,7 @@ struct LaunchOptions {
 };
 
 /// Runs the mission until its duration, SIGINT or SIGTERM; stops every process it started;
-/// writes summary.json. Returns the exit code (0 ok, 1 an app died, 3 no LCM bus).
+/// writes summary.json. Returns the exit code (0 ok, 1 an app died). The caller checks the bus first.
 int launch(const mission::Mission& m, const std::string& mission_file, const RunDir& dir, const LaunchOptions& opt,
            nlohmann::json* summary_out = nullptr);
 

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -129,6 +130,15 @@ TEST(InProcessHostClock, AppcastPeriodEntersTheGcd) {
   host.add_app("harbor", std::make_unique<TickApp>("henry", "slowest", 1.0 / 0.75, "A", "B"));
   host.run(0);
   EXPECT_EQ(host.step_us(), 250'000);
+}
+
+TEST(InProcessHostClock, PeriodsAreRoundedToWholeMilliseconds) {
+  // 3 Hz is 333333.3 us: unrounded, the gcd with the 1 s appcast period would be a 1 us step.
+  InProcessHost host;
+  host.add_community("harbor");
+  host.add_app("harbor", std::make_unique<TickApp>("henry", "third", 3, "A", "B"));
+  host.run(0);
+  EXPECT_EQ(host.step_us(), 1'000);  // gcd(333 ms, 1 s)
 }
 
 TEST(InProcessHostClock, SingleAppStepsAtItsOwnPeriodWhenItDividesOneSecond) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <string>
 
 #include "mission/config_error.hpp"
@@ -31,6 +32,8 @@ struct BadCase {
   const char* problem;  // text right after "<key>: "
   const char* allowed;  // text after "; allowed: "; "" when the message has no allowed part
 };
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 // Returns the ConfigError message, or a gtest failure when the stage did not throw one.
 std::string error_of(const BadCase& c, const std::string& file) {
@@ -112,6 +115,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "  - name: a\n"
                 "    port: 7601.5\n",
                 4, "vessels[0].port", "'7601.5' is not a whole number", "a whole number in [1024, 65535]"},
+        BadCase{"negative_seed", Stage::parse,
+                "name: t\n"
+                "seed: -1\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "seed", "-1 is out of range", "a whole number >= 0"},
         BadCase{"negative_start_speed", Stage::parse,
                 "name: t\n"
                 "vessels:\n"
@@ -249,6 +258,22 @@ TEST(MissionLoad, NoVesselsKeyAtAll) {
   }
 }
 
+TEST(MissionLoad, DocumentMustBeAMapping) {
+  struct Doc {
+    const char* text;
+    const char* where;  // an empty document has no line to name
+  };
+  for (const Doc& d : {Doc{"", "flat.yaml: "}, Doc{"just a string\n", "flat.yaml:1: "}, Doc{"- a\n- b\n", "flat.yaml:1: "}}) {
+    try {
+      parse_mission(d.text, "flat.yaml");
+      ADD_FAILURE() << "accepted: " << d.text;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string(d.where) + "a mission file must be a mapping; allowed: top-level keys such as name, duration, vessels");
+    }
+  }
+}
+
 TEST(MissionLoad, AlphaLoadsAndValidates) {
   const std::string path = std::string(FOREHAND_SOURCE_DIR) + "/missions/alpha.yaml";
   const Mission m = load_mission(path);
@@ -275,6 +300,29 @@ TEST(MissionLoad, AlphaLoadsAndValidates) {
   EXPECT_EQ(udpm_url(m, v.port), "udpm://239.255.76.67:7601?ttl=0");
 }
 
+TEST(MissionLoad, RepeatAcceptsWholeNumbersAndForever) {
+  for (const char* repeat : {"0", "3", "forever"}) {
+    const Mission m = parse_mission(std::string("vessels:\n  - name: a\n    helm:\n      behaviors:\n"
+                                                "        - {type: waypoint, name: w, points: [[0, 0], [9, 9]], repeat: ") +
+                                        repeat + "}\n",
+                                    "repeat.yaml");
+    EXPECT_NO_THROW(vehicles::validate_vessels(m)) << "repeat: " << repeat;
+  }
+  for (const char* repeat : {"1.5", "two", "\"\""}) {
+    const Mission m = parse_mission(std::string("vessels:\n  - name: a\n    helm:\n      behaviors:\n"
+                                                "        - {type: waypoint, name: w, points: [[0, 0], [9, 9]], repeat: ") +
+                                        repeat + "}\n",
+                                    "repeat.yaml");
+    try {
+      vehicles::validate_vessels(m);
+      ADD_FAILURE() << "accepted repeat: " << repeat;
+    } catch (const ConfigError& e) {
+      EXPECT_TRUE(contains(e.what(), "repeat.yaml:5: vessels[0].helm.behaviors[0].repeat: "));
+      EXPECT_TRUE(contains(e.what(), "; allowed: a whole number >= 0 | forever"));
+    }
+  }
+}
+
 TEST(MissionLoad, DefaultsAndPortsByPosition) {
   const Mission m = parse_mission("vessels:\n  - name: a\n  - name: b\n    port: 7700\n  - name: c\n", "/some/dir/harbor.yaml");
   EXPECT_EQ(m.name, "harbor");  // the file's stem
@@ -299,6 +347,8 @@ struct LimitsCase {
   double inside;
   double outside;  // NaN: no finite value outside
 };
+
+void PrintTo(const LimitsCase& c, std::ostream* os) { *os << c.name; }
 
 class MissionLimitsGolden : public ::testing::TestWithParam<LimitsCase> {};
 
