@@ -21,6 +21,7 @@ include(cmake/Dependencies.cmake)
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
 add_subdirectory(vehicles)
+add_subdirectory(shoreside)
 add_subdirectory(tools)
 
 include(CTest)

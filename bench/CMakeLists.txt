@@ -3,3 +3,6 @@ find_package(benchmark REQUIRED)
 add_executable(bench_alpha alpha_bench.cpp)
 target_link_libraries(bench_alpha PRIVATE forehand_tools benchmark::benchmark)
 target_compile_definitions(bench_alpha PRIVATE FOREHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_density density_bench.cpp)
+target_link_libraries(bench_density PRIVATE forehand_apps benchmark::benchmark)

@@ -1,6 +1,7 @@
 # forehand_core: math and configuration, free of any transport (no LCM, no DDS).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
-  geom/*.cpp marine/*.cpp ivp/*.cpp mission/*.cpp clock/*.cpp waypoint/*.cpp util/*.cpp)
+  geom/*.cpp marine/*.cpp ivp/*.cpp mission/*.cpp clock/*.cpp waypoint/*.cpp util/*.cpp
+  fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp)
 add_library(forehand_core STATIC ${CORE_SOURCES})
 target_include_directories(forehand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forehand_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
@@ -10,3 +11,5 @@ file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS app/*.cpp host/*.cpp log/*.c
 add_library(forehand_runtime STATIC ${RUNTIME_SOURCES})
 target_include_directories(forehand_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forehand_runtime PUBLIC forehand_core fh_lcmtypes Threads::Threads)
+
+add_subdirectory(dds)

@@ -12,3 +12,8 @@ target_compile_definitions(unit_tests PRIVATE
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_subdirectory(integration)
+
+# Real Cyclone DDS on loopback, in its own binary: only bridges and these tests link DDS.
+add_executable(dds_tests dds/dds_fleet_link_test.cpp)
+target_link_libraries(dds_tests PRIVATE forehand_dds forehand_runtime GTest::gtest_main)
+gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

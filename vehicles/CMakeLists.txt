@@ -5,7 +5,11 @@ add_library(forehand_apps STATIC ${APP_SOURCES})
 target_include_directories(forehand_apps PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forehand_apps PUBLIC forehand_runtime)
 
-foreach(app sim pid helm)
+foreach(app sim pid helm density)
   add_executable(forehand-${app} ${app}/main.cpp)
   target_link_libraries(forehand-${app} PRIVATE forehand_apps)
 endforeach()
+
+# The bridge is the only vessel app that links Cyclone DDS.
+add_executable(forehand-bridge bridge/main.cpp)
+target_link_libraries(forehand-bridge PRIVATE forehand_apps forehand_dds)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/bus.hpp"
+#include "app/fleet_link.hpp"
 #include "mission/mission.hpp"
 
 namespace forehand::app {
@@ -38,6 +39,10 @@ class App {
   virtual void report(Report& out) const = 0;
   /// Called once when the host stops, at mission time `now`.
   virtual void finish(double /*now*/) {}
+  /// Bridges only: true when the app needs a link to the other process groups, which the host
+  /// then provides with set_fleet_link() before attach().
+  virtual bool needs_fleet_link() const { return false; }
+  virtual void set_fleet_link(FleetLink* /*link*/) {}
 
   const std::string& node() const { return node_; }
 
@@ -69,8 +74,11 @@ struct AppInfo {
   std::vector<ChannelUse> publishes;
   /// Prints a valid vessel block for this app (used by --example).
   std::function<void(std::ostream&)> example;
-  /// Builds the app for one vessel of a mission; throws mission::ConfigError on a bad block.
+  /// Builds the app for one vessel of a mission (for shoreside apps, shoreside_spec(m));
+  /// throws mission::ConfigError on a bad block.
   std::function<std::unique_ptr<App>(const mission::Mission&, const mission::VesselSpec&)> make;
+  /// True for the shoreside group's apps: they serve the community "shoreside", not a vessel.
+  bool shoreside = false;
 };
 
 }  // namespace forehand::app

@@ -29,6 +29,19 @@ class Bus {
     lcm_.publish(channel, buffer_.data(), static_cast<unsigned>(n));
   }
 
+  /// Publishes bytes that are already LCM-encoded (the bridges forward messages unchanged).
+  void publish_raw(const std::string& channel, const std::vector<uint8_t>& bytes) {
+    lcm_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+  }
+
+  /// Calls `handler` with the raw bytes of every message on `channel` (no decoding).
+  void subscribe_raw(const std::string& channel, std::function<void(const uint8_t*, int)> handler) {
+    add_handler(channel, [h = std::move(handler)](const void* data, int size) {
+      h(static_cast<const uint8_t*>(data), size);
+      return true;
+    });
+  }
+
   /// Calls `handler` with every message on `channel` that decodes as T. A message that does
   /// not decode is counted as garbled (per channel) and dropped: it never reaches the app.
   template <class T>

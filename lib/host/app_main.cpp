@@ -25,7 +25,7 @@ void print_interface(const app::AppInfo& info, std::ostream& os) {
   section("PUBLISHES", info.publishes);
 }
 
-int app_main(const app::AppInfo& info, int argc, char** argv) {
+int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory& make_link) {
   tune_allocator();
   const std::string exe = "forehand-" + info.kind;
   CLI::App cli(exe + " - " + info.synopsis + " (mirrors " + info.moos_name + ")", exe);
@@ -58,18 +58,34 @@ int app_main(const app::AppInfo& info, int argc, char** argv) {
     print_interface(info, std::cout);
     return 0;
   }
+  if (info.shoreside) vessel = "shoreside";
   if (mission_file.empty() || vessel.empty()) {
     std::cerr << exe << ": a mission file and --vessel are required (see --help)\n";
     return kExitConfig;
   }
   try {
     const mission::Mission m = mission::load_mission(mission_file);
-    const mission::VesselSpec* spec = m.find(vessel);
+    const mission::VesselSpec shore = mission::shoreside_spec(m);
+    const mission::VesselSpec* spec = info.shoreside ? &shore : m.find(vessel);
     if (!spec) {
       std::cerr << exe << ": " << mission_file << ": no vessel named '" << vessel << "'\n";
       return kExitConfig;
     }
     auto a = info.make(m, *spec);
+    std::unique_ptr<app::FleetLink> link;
+    if (a->needs_fleet_link()) {
+      if (!make_link) {
+        std::cerr << exe << ": this app needs a fleet link and none is available\n";
+        return kExitConfig;
+      }
+      try {
+        link = make_link(m, spec->name);
+      } catch (const std::exception& e) {
+        std::cerr << exe << ": " << e.what() << "\n";
+        return kExitBus;
+      }
+      a->set_fleet_link(link.get());
+    }
     ProcessOptions opt;
     opt.url = mission::udpm_url(m, spec->port);
     opt.community = spec->name;

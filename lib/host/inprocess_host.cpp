@@ -66,6 +66,7 @@ void InProcessHost::add_app(const std::string& community_name, std::unique_ptr<a
   if (!(rate > 0)) throw std::invalid_argument(a->kind() + ": rate must be > 0");
   // Periods are whole milliseconds: a rate such as 3 Hz would otherwise make the gcd step 1 us.
   s->period_us = std::max<int64_t>(1000, (clock::to_utime(1.0 / rate) + 500) / 1000 * 1000);
+  if (a->needs_fleet_link()) a->set_fleet_link(&fleet_.connect(a->node()));
   a->attach(*s->bus);
   s->app = std::move(a);
   slots_.push_back(std::move(s));

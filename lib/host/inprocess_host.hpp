@@ -15,6 +15,7 @@
 #include "app/app.hpp"
 #include "clock/clock.hpp"
 #include "host/appcast.hpp"
+#include "host/memory_fleet_link.hpp"
 
 namespace forehand::host {
 
@@ -52,6 +53,7 @@ class InProcessHost {
   void compute_step();
 
   clock::SteppedClock clock_;
+  MemoryFleetHub fleet_;
   std::vector<std::unique_ptr<Community>> communities_;
   std::vector<std::unique_ptr<Slot>> slots_;
   bool started_ = false;

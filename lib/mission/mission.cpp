@@ -53,6 +53,8 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
     s.sim = r.child("sim");
     s.pid = r.child("pid");
     s.helm = r.child("helm");
+    s.density = r.child("density");
+    s.bridge = r.child("bridge");
     r.finish();
     if (!valid_name(s.name)) {
       r.fail(vn["name"], "name", "'" + s.name + "' is not a valid vessel name",
@@ -88,6 +90,15 @@ Mission load_mission(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_mission(ss.str(), path);
+}
+
+VesselSpec shoreside_spec(const Mission& m) {
+  VesselSpec s;
+  s.name = "shoreside";
+  s.type = "shoreside";
+  s.port = m.shoreside_port;
+  s.path = "shoreside";
+  return s;
 }
 
 std::string udpm_url(const Mission& m, int port) {

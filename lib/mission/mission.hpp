@@ -39,6 +39,8 @@ struct VesselSpec {
   YAML::Node sim;     // the app blocks, read by the apps themselves
   YAML::Node pid;
   YAML::Node helm;
+  YAML::Node density;
+  YAML::Node bridge;
 };
 
 template <class V>
@@ -59,6 +61,8 @@ struct Mission {
   double warp = 1;                // default warp for launch
   int shoreside_port = 7600;      // LCM port of the shoreside community
   std::string multicast_group = "239.255.76.67";
+  int dds_domain = 0;             // Cyclone DDS domain id of the run
+  std::string dds_peers;          // comma-separated addresses of other machines' groups; "" = this host only
   std::vector<VesselSpec> vessels;
   YAML::Node root;                // the document as read
 
@@ -74,6 +78,8 @@ void visit(V& v, Mission& m) {
   v("warp", m.warp, "time warp for the process host", Limits{0, 1000, true, false});
   v("shoreside_port", m.shoreside_port, "LCM udpm port of the shoreside community", Limits::between(1024, 65535));
   v("multicast_group", m.multicast_group, "LCM udpm multicast group");
+  v("dds_domain", m.dds_domain, "Cyclone DDS domain id joining the process groups", Limits::between(0, 230));
+  v("dds_peers", m.dds_peers, "comma-separated peer addresses for groups on other machines (\"\" = localhost only)");
 }
 
 /// Reads and checks a mission file: YAML syntax, unknown keys, types, ranges, duplicate vessel
@@ -82,6 +88,10 @@ Mission load_mission(const std::string& path);
 
 /// Parses a mission held in memory; `file` names it in errors.
 Mission parse_mission(const std::string& yaml_text, const std::string& file);
+
+/// The shoreside community in the shape of a vessel spec (name "shoreside", the shoreside port),
+/// so shoreside apps are built and hosted like vessel apps.
+VesselSpec shoreside_spec(const Mission& m);
 
 /// "udpm://<group>:<port>?ttl=0": ttl 0 keeps every packet on this host (PLATFORM.md).
 std::string udpm_url(const Mission& m, int port);

@@ -13,11 +13,13 @@ int main(int argc, char** argv) {
       "  forehand run missions/alpha.yaml --duration 1200      # in-process host, as fast as the CPU allows\n"
       "  forehand launch missions/alpha.yaml --warp 10          # real processes over LCM udpm\n"
       "  forehand deploy --vessel all missions/alpha.yaml       # command a launched mission\n"
+      "  forehand status missions/fleet/five.yaml --watch       # every vessel and app of a launched mission\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
   int exit_code = forehand::cli::kOk;
   forehand::cli::add_run(app, exit_code);
   forehand::cli::add_launch(app, exit_code);
   forehand::cli::add_vessel_commands(app, exit_code);
+  forehand::cli::add_status(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
 
 namespace forehand::cli {
@@ -11,6 +12,7 @@ std::optional<mission::Mission> load_checked(const std::string& file, std::optio
   try {
     mission::Mission m = mission::load_mission(file);
     vehicles::validate_vessels(m);
+    shoreside::validate_shoreside(m);
     if (duration) m.duration = *duration;
     if (seed) m.seed = *seed;
     if (warp) m.warp = *warp;

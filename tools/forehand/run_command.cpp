@@ -17,6 +17,7 @@ struct RunArgs {
   std::optional<double> warp;
   std::string out;
   bool quiet = false;
+  std::vector<std::string> only;
 };
 
 void add_common(CLI::App* sub, RunArgs& a) {
@@ -74,9 +75,11 @@ void add_launch(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("launch", "launch a mission as real processes over LCM udpm (the live system)");
   add_common(sub, *a);
   sub->add_option("--warp", a->warp, "time warp (default: the mission's warp)")->check(CLI::Range(0.01, 1000.0));
+  sub->add_option("--only", a->only, "start only these groups (shoreside and/or vessel names), e.g. to spread a mission over machines");
   sub->footer(
-      "Starts lcm-logger per community and forehand-sim, forehand-pid, forehand-helm per vessel (each\n"
-      "vessel in its own process group); stops them all on Ctrl-C, SIGTERM or the end of --duration.\n"
+      "Starts lcm-logger per community, the shoreside group (forehand-shore-bridge, comms, collisions) and\n"
+      "per vessel forehand-sim, -pid, -helm, -bridge, each group in its own process group; groups meet\n"
+      "over Cyclone DDS. Stops everything on Ctrl-C, SIGTERM or the end of --duration.\n"
       "Example:\n  forehand launch missions/alpha.yaml --warp 10 --duration 600\n"
       "Exit codes: 0 ok, 1 an app died, 2 bad mission or arguments, 3 LCM multicast unavailable.");
   sub->callback([a, &exit_code] {
@@ -100,6 +103,14 @@ void add_launch(CLI::App& app, int& exit_code) {
     tools::LaunchOptions opt;
     opt.bin_dir = tools::executable_dir();
     opt.quiet = a->quiet;
+    opt.only = a->only;
+    for (const auto& g : opt.only) {
+      if (g != "shoreside" && !m->find(g)) {
+        std::cerr << "forehand launch: --only " << g << ": no such group; allowed: shoreside or a vessel name\n";
+        exit_code = kUsage;
+        return;
+      }
+    }
     nlohmann::json s;
     exit_code = tools::launch(*m, a->mission, *dir, opt, &s);
     if (!s.is_null()) std::cout << tools::format_report(s) << "Run directory: " << dir->root.string() << "\n";

@@ -1,6 +1,5 @@
-// forehand deploy|return|station|allstop: publishes COMMAND and waits for each addressed
-// vessel's COMMAND_ACK. For now on each vessel's own bus; the shoreside path replaces it when
-// the shoreside group exists.
+// forehand deploy|return|station|allstop: publishes COMMAND on the shoreside bus and waits for
+// each addressed vessel's COMMAND_ACK coming back the same way.
 #include <fhmsg/command_ack_t.hpp>
 #include <fhmsg/command_t.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -52,17 +51,15 @@ int send(const std::string& verb, const CommandArgs& a) {
   AckCollector collector;
   collector.mission_id = m->id;
   collector.sequence = static_cast<int64_t>(std::chrono::system_clock::now().time_since_epoch().count());
-  std::vector<std::unique_ptr<lcm::LCM>> buses;
-  for (const auto* v : targets) {
-    const std::string url = mission::udpm_url(*m, v->port);
-    auto bus = std::make_unique<lcm::LCM>(url);
-    if (!bus->good()) {
-      std::cerr << "forehand " << verb << ": " << host::udpm_failure_message(url) << "\n";
-      return kFailed;
-    }
-    bus->subscribe("COMMAND_ACK", &AckCollector::on_ack, &collector);
-    buses.push_back(std::move(bus));
+  // Commands go onto the shoreside bus; the shore bridge carries them over DDS to the vessels
+  // and their acknowledgements back (the MOOS uFldShoreBroker path).
+  const std::string url = mission::udpm_url(*m, m->shoreside_port);
+  lcm::LCM bus(url);
+  if (!bus.good()) {
+    std::cerr << "forehand " << verb << ": " << host::udpm_failure_message(url) << "\n";
+    return kFailed;
   }
+  bus.subscribe("COMMAND_ACK", &AckCollector::on_ack, &collector);
   fhmsg::command_t c;
   c.utime = 0;
   c.mission_id = m->id;
@@ -71,17 +68,17 @@ int send(const std::string& verb, const CommandArgs& a) {
   c.sender = "forehand-cli-" + std::to_string(getpid());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(a.timeout);
   auto next_send = std::chrono::steady_clock::now();
-  // Resend until acknowledged: a vessel's helm is deaf while it is still starting up.
+  // Resend until acknowledged: a vessel still starting up, or a DDS link still discovering, is deaf.
   while (std::chrono::steady_clock::now() < deadline && collector.acks.size() < targets.size()) {
     if (std::chrono::steady_clock::now() >= next_send) {
-      for (size_t i = 0; i < targets.size(); ++i) {
-        if (collector.acks.count(targets[i]->name)) continue;
-        c.target = targets[i]->name;
-        buses[i]->publish("COMMAND", &c);
+      for (const auto* v : targets) {
+        if (collector.acks.count(v->name)) continue;
+        c.target = v->name;
+        bus.publish("COMMAND", &c);
       }
       next_send += std::chrono::milliseconds(500);
     }
-    for (auto& b : buses) b->handleTimeout(10);
+    bus.handleTimeout(10);
   }
   int missing = 0;
   for (const auto* v : targets) {

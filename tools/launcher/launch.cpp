@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "clock/clock.hpp"
 #include "host/process_host.hpp"
 #include "tools/summary/summary.hpp"
+#include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
 
 namespace forehand::tools {
@@ -131,9 +133,14 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   const fs::path mission_path = fs::absolute(mission_file);
 
   std::vector<Child> children;
+  auto wanted = [&](const std::string& group) {
+    return opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), group) != opt.only.end();
+  };
   // Loggers first, so the first messages of every app are recorded.
-  std::vector<std::pair<std::string, int>> communities{{"shoreside", m.shoreside_port}};
-  for (const auto& v : m.vessels) communities.emplace_back(v.name, v.port);
+  std::vector<std::pair<std::string, int>> communities;
+  if (wanted("shoreside")) communities.emplace_back("shoreside", m.shoreside_port);
+  for (const auto& v : m.vessels)
+    if (wanted(v.name)) communities.emplace_back(v.name, v.port);
   pid_t logger_group = 0;
   for (const auto& [name, port] : communities) {
     Child c{"loggers", "logger", -1, true, 0, dir.apps() / ("logger_" + name + ".log")};
@@ -152,18 +159,23 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   std::snprintf(wall0_text, sizeof wall0_text, "%.6f", wall0);
   char warp_text[32];
   std::snprintf(warp_text, sizeof warp_text, "%g", m.warp);
-  for (const auto& v : m.vessels) {
+  // One process group per vessel and one for the shoreside, so each can be signalled whole.
+  auto start_group = [&](const std::string& group_name, const std::vector<const app::AppInfo*>& apps) {
     pid_t group = 0;
-    for (const auto* info : vehicles::vessel_apps()) {
-      Child c{v.name, info->kind, -1, true, 0, dir.apps() / (v.name + "_" + info->kind + ".log")};
-      c.pid = spawn({(opt.bin_dir / ("forehand-" + info->kind)).string(), mission_path.string(), "--vessel", v.name,
-                     "--warp", warp_text, "--wall0", wall0_text},
-                    c.output, group);
-      if (c.pid < 0) std::cerr << "forehand launch: cannot start " << v.name << "/" << info->kind << "\n";
+    for (const auto* info : apps) {
+      Child c{group_name, info->kind, -1, true, 0, dir.apps() / (group_name + "_" + info->kind + ".log")};
+      std::vector<std::string> argv{(opt.bin_dir / ("forehand-" + info->kind)).string(), mission_path.string(),
+                                    "--warp", warp_text, "--wall0", wall0_text};
+      if (!info->shoreside) argv.insert(argv.end(), {"--vessel", group_name});
+      c.pid = spawn(argv, c.output, group);
+      if (c.pid < 0) std::cerr << "forehand launch: cannot start " << group_name << "/" << info->kind << "\n";
       if (group == 0) group = c.pid;
       children.push_back(c);
     }
-  }
+  };
+  if (wanted("shoreside")) start_group("shoreside", shoreside::shoreside_apps());
+  for (const auto& v : m.vessels)
+    if (wanted(v.name)) start_group(v.name, vehicles::vessel_apps());
   if (!opt.quiet) {
     std::cerr << "forehand launch: " << m.vessels.size() << " vessel group(s), " << children.size()
               << " processes, warp " << m.warp << ", run directory " << dir.root.string() << "\n";

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
@@ -14,6 +16,9 @@ namespace forehand::tools {
 struct LaunchOptions {
   std::filesystem::path bin_dir;  // where forehand-sim, forehand-pid, forehand-helm live
   bool quiet = false;
+  /// Groups to start ("shoreside" or vessel names); empty = every group. Loggers run for the
+  /// started groups' communities only, so groups can run on different machines.
+  std::vector<std::string> only;
 };
 
 /// Runs the mission until its duration, SIGINT or SIGTERM; stops every process it started;

@@ -6,6 +6,7 @@
 
 #include "host/inprocess_host.hpp"
 #include "tools/summary/summary.hpp"
+#include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
 
 namespace forehand::tools {
@@ -13,6 +14,8 @@ namespace forehand::tools {
 nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt) {
   host::InProcessHost h;
   h.add_community("shoreside");
+  const mission::VesselSpec shore = mission::shoreside_spec(m);
+  for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));
   for (const auto& v : m.vessels) {
     h.add_community(v.name);
     for (const auto* info : vehicles::vessel_apps()) h.add_app(v.name, info->make(m, v));

@@ -1,5 +1,6 @@
 #include "tools/summary/summary.hpp"
 
+#include <fhmsg/encounter_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -67,6 +68,42 @@ void tally_log(const std::filesystem::path& path, const std::string& vessel, Ves
   }
 }
 
+// The shoreside's ENCOUNTER events, tallied the way alogcd reports them.
+nlohmann::json tally_encounters(const std::filesystem::path& path) {
+  nlohmann::json out = {{"encounters", 0}, {"near_misses", 0}, {"collisions", 0}, {"events", nlohmann::json::array()}};
+  if (!std::filesystem::exists(path)) return out;
+  lcm::LogFile log(path.string(), "r");
+  if (!log.good()) return out;
+  double enc_sum = 0, near_sum = 0, coll_sum = 0, worst = -1;
+  int enc = 0, near = 0, coll = 0;
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    if (ev->channel != "ENCOUNTER") continue;
+    fhmsg::encounter_t e;
+    if (!decode(ev, e)) continue;
+    ++enc;
+    enc_sum += e.cpa;
+    if (e.event_class != "encounter") {
+      ++near;
+      near_sum += e.cpa;
+    }
+    if (e.event_class == "collision") {
+      ++coll;
+      coll_sum += e.cpa;
+      worst = worst < 0 ? e.cpa : std::min(worst, e.cpa);
+    }
+    out["events"].push_back({{"t", static_cast<double>(e.utime) * 1e-6}, {"a", e.a}, {"b", e.b}, {"cpa_m", e.cpa},
+                             {"class", e.event_class}, {"x", e.x}, {"y", e.y}});
+  }
+  out["encounters"] = enc;
+  out["encounter_avg_m"] = enc ? enc_sum / enc : 0.0;
+  out["near_misses"] = near;
+  out["near_miss_avg_m"] = near ? near_sum / near : 0.0;
+  out["collisions"] = coll;
+  out["collision_avg_m"] = coll ? coll_sum / coll : 0.0;
+  out["collision_worst_m"] = worst;
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const std::string& host) {
@@ -97,7 +134,7 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
   }
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
-  s["encounters"] = nlohmann::json::object();
+  s["encounters"] = tally_encounters(dir.log_of("shoreside"));
   s["warnings"] = warnings;
   return s;
 }
@@ -117,6 +154,11 @@ std::string format_report(const nlohmann::json& s) {
     os << "    modes:";
     for (const auto& m : v["modes"]) os << "  " << m[0].get<double>() << "s " << m[1].get<std::string>();
     os << "\n";
+  }
+  if (s.contains("encounters") && s["encounters"].contains("encounter_avg_m")) {
+    const auto& e = s["encounters"];
+    os << "  Encounters: " << e["encounters"].get<int>() << " (avg " << e["encounter_avg_m"].get<double>() << " m)"
+       << "  Near Misses: " << e["near_misses"].get<int>() << "  Collisions: " << e["collisions"].get<int>() << "\n";
   }
   for (const auto& w : s["warnings"]) os << "  warning: " << w.get<std::string>() << "\n";
   return os.str();

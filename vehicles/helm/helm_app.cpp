@@ -67,6 +67,9 @@ void HelmApp::on_attach(app::Bus& bus) {
     nav_ok_ = true;
   });
   bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) { on_command(c); });
+  bus.subscribe<fhmsg::density_t>("DENSITY", [this](const fhmsg::density_t& d) {
+    if (d.vessel == node()) density_ = d;
+  });
 }
 
 bool HelmApp::apply(const std::string& verb) {
@@ -121,6 +124,8 @@ bool HelmApp::mode_matches(const std::string& mode, const std::string& condition
 void HelmApp::iterate(double now) {
   if (start_time_ < 0) start_time_ = now;
   ctx_.now = now;
+  ctx_.density = density_ ? &*density_ : nullptr;
+  if (density_) ctx_.density_age = now - static_cast<double>(density_->utime) * 1e-6;
   active_.clear();
   std::string reason = "clear";
   if (!drive_) {
@@ -254,7 +259,9 @@ const app::AppInfo& HelmApp::info() {
       "behavior-based multi-objective helm over course x speed",
       {{"NAV", "fhmsg.nav_t", "ownship pose", "x=12.3 y=-40 heading=181.5 speed=2"},
        {"COMMAND", "fhmsg.command_t", "DEPLOY / RETURN / STATION / ALLSTOP for this vessel or all",
-        "mission_id=alpha target=all verb=DEPLOY sequence=1"}},
+        "mission_id=alpha target=all verb=DEPLOY sequence=1"},
+       {"DENSITY", "fhmsg.density_t", "predicted density per speed, for density_count behaviors",
+        "vessel=nelson speeds=[0.1..5] utility=[100,..,60]"}},
       {{"DESIRED", "fhmsg.desired_t", "decision every iteration (allstop=true when not driving)", "heading=90 speed=2 allstop=false"},
        {"HELM_STATE", "fhmsg.helm_state_t", "state, mode, all-stop reason, active behaviors, waypoint totals",
         "state=DRIVE mode=ACTIVE:SURVEYING allstop=clear active=[waypt_survey]"},

@@ -6,9 +6,11 @@
 // ACTIVE:RETURNING (RETURN) or ACTIVE:STATION-KEEPING (STATION); ALLSTOP parks the helm.
 
 #include <fhmsg/command_t.hpp>
+#include <fhmsg/density_t.hpp>
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/app.hpp"
@@ -57,6 +59,7 @@ class HelmApp : public app::App {
   bool nav_ok_ = false;
   double start_time_ = -1;
   HelmContext ctx_;
+  std::optional<fhmsg::density_t> density_;  // the latest DENSITY for this vessel
   std::string allstop_ = "clear";
   int empty_iterations_ = 0;
   std::vector<std::string> active_;

@@ -101,10 +101,12 @@ INSTANTIATE_TEST_SUITE_P(AppInfoVessel, AppInfoEach, ::testing::ValuesIn(vehicle
 
 TEST(AppInfoVesselApps, SimPidHelmInIterationOrder) {
   const auto& apps = vehicles::vessel_apps();
-  ASSERT_EQ(apps.size(), 3u);
+  // sim, pid, helm, then density (its DENSITY reaches the helm's next iteration); the bridge may follow.
+  ASSERT_GE(apps.size(), 4u);
   EXPECT_EQ(apps[0]->kind, "sim");
   EXPECT_EQ(apps[1]->kind, "pid");
   EXPECT_EQ(apps[2]->kind, "helm");
+  EXPECT_EQ(apps[3]->kind, "density");
   std::set<std::string> kinds;
   for (const auto* a : apps) EXPECT_TRUE(kinds.insert(a->kind).second) << a->kind;
 }

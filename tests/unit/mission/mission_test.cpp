@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "vessels:\n"
                 "  - name: a\n",
                 2, "nmae", "unknown key",
-                "name, id, duration, seed, warp, shoreside_port, multicast_group, vessels, shoreside"},
+                "name, id, duration, seed, warp, shoreside_port, multicast_group, dds_domain, dds_peers, vessels, shoreside"},
         BadCase{"unknown_sim_key", Stage::validate,
                 "name: t\n"
                 "vessels:\n"

@@ -2,6 +2,9 @@
 // The helm's behavior interface. A behavior runs while its mode condition holds and returns an
 // objective over the helm's course x speed grid, or nothing when it has nothing to say.
 
+#include <fhmsg/density_t.hpp>
+
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +23,9 @@ struct HelmContext {
   double speed = 0;       // m/s
   geom::Vec2 home{0, 0};  // the vessel's start position
   const ivp::Domain* domain = nullptr;
+  /// The latest DENSITY for this vessel (nullptr before the first) and its age, mission seconds.
+  const fhmsg::density_t* density = nullptr;
+  double density_age = std::numeric_limits<double>::infinity();
 };
 
 /// A shape for viewers (published on VISUAL).
@@ -43,7 +49,7 @@ struct BehaviorCommon {
 template <class V>
 void visit(V& v, BehaviorCommon& c) {
   using mission::Limits;
-  v("type", c.type, "behavior type", mission::Choices{{"waypoint", "return", "station_keep"}});
+  v("type", c.type, "behavior type", mission::Choices{{"waypoint", "return", "station_keep", "density_count"}});
   v("name", c.name, "behavior name (unique within the helm)");
   v("pwt", c.pwt, "priority weight", Limits::at_least(0));
   v("mode", c.mode, "helm mode the behavior runs in (SURVEYING, RETURNING, STATION-KEEPING, or any ':' field)");

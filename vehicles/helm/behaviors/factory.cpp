@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "vehicles/helm/behaviors/density_count.hpp"
 #include "vehicles/helm/behaviors/station_keep.hpp"
 #include "vehicles/helm/behaviors/waypoint.hpp"
 
@@ -49,12 +50,15 @@ std::unique_ptr<Behavior> make_one(const YAML::Node& node, const mission::Missio
     if (kind == "station_keep") {
       return std::make_unique<StationKeepBehavior>(read(node, m.file, path, StationKeepConfig{}));
     }
+    if (kind == "density_count") {
+      return std::make_unique<DensityCountBehavior>(read(node, m.file, path, DensityCountConfig{}));
+    }
   } catch (const std::invalid_argument& e) {
     // A parameter combination the behavior rejects (e.g. repeat: -1): name it like a key error.
     probe.fail(node, "", e.what(), "see forehand-helm --example");
   }
   probe.fail(type, "type", kind.empty() ? "missing behavior type" : "unknown behavior type '" + kind + "'",
-             "waypoint | return | station_keep");
+             "waypoint | return | station_keep | density_count");
 }
 
 }  // namespace
@@ -84,7 +88,7 @@ std::vector<std::unique_ptr<Behavior>> make_behaviors(const YAML::Node& list, co
 
 void print_behavior_examples(std::ostream& os, int indent) {
   const std::string pad(static_cast<size_t>(indent), ' ');
-  os << pad << "- # type: waypoint | return | station_keep\n";
+  os << pad << "- # type: waypoint | return | station_keep | density_count\n";
   WaypointConfig w;
   w.common.type = "waypoint";
   w.common.name = "waypt_survey";
@@ -109,6 +113,15 @@ void print_behavior_examples(std::ostream& os, int indent) {
   s.common.name = "station";
   s.common.mode = "STATION-KEEPING";
   mission::print_example(os, indent + 2, s);
+  os << pad << "- # the planned phase before a traffic lane (needs the density app's DENSITY)\n";
+  DensityCountConfig dc;
+  dc.common.type = "density_count";
+  dc.common.name = "density_count";
+  dc.common.pwt = 200;
+  dc.polygon = {{60, 90}, {110, 90}, {110, -270}, {60, -270}};
+  dc.transition_distance = 70;
+  dc.transition_period = 120;
+  mission::print_example(os, indent + 2, dc);
 }
 
 }  // namespace forehand::vehicles

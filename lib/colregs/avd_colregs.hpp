@@ -1,0 +1,63 @@
+#pragma once
+// One AvdColregs behavior instance for one contact (spec 5.3 onRunState): completion, mode update,
+// relevance, objective. Pure: the helm supplies ownship and the contact each iteration and turns
+// the result into an objective, a completion or an error.
+
+#include <optional>
+#include <string>
+
+#include "colregs/contact_state.hpp"
+#include "colregs/mode.hpp"
+#include "colregs/objective.hpp"
+#include "colregs/params.hpp"
+#include "cpa/cpa.hpp"
+#include "ivp/domain.hpp"
+
+namespace forehand::colregs {
+
+enum class StepOutcome {
+  objective,       // `values` and `pwt` are the behavior's contribution this iteration
+  no_objective,    // nothing to contribute (relevance 0, mode none, or pwt 0): not an error
+  no_safe_option,  // an error: no option keeps the collision distance; the helm must stop
+  completed,       // range >= 1.1 x completed_dist (now or earlier); the behavior is done
+};
+
+std::string_view to_string(StepOutcome o);
+
+struct StepResult {
+  StepOutcome outcome = StepOutcome::no_objective;
+  Mode mode = Mode::none;
+  Submode submode = Submode::none;
+  double range = 0;      // m
+  double relevance = 0;  // [0, 1]
+  double pwt = 0;        // relevance x params.pwt, when outcome == objective
+  ObjectiveStatus objective_status = ObjectiveStatus::no_mode;
+  ivp::Grid values;      // [0, 100] when outcome == objective, else empty
+  std::string message;   // the reason, for no_safe_option and completed
+};
+
+class AvdColregs {
+ public:
+  /// Throws std::invalid_argument (ColregsParams::validate) for bad parameters.
+  explicit AvdColregs(ColregsParams p);
+
+  /// One iteration at time t (s, non-decreasing; used for the contact's turn-rate history) with
+  /// ownship and contact states. Once completed, every later call returns completed.
+  StepResult step(const ivp::Domain& d, const cpa::Track& os, const cpa::Track& cn, double t);
+
+  bool completed() const { return completed_; }
+  const ModeClassifier& classifier() const { return modes_; }
+  const ColregsParams& params() const { return p_; }
+
+ private:
+  const cpa::CourseTable& courses_for(const ivp::Axis& course);
+
+  ColregsParams p_;
+  ModeClassifier modes_;
+  HeadingHistory cn_headings_;
+  bool completed_ = false;
+  std::optional<cpa::CourseTable> courses_;  // cached for courses_axis_
+  ivp::Axis courses_axis_;
+};
+
+}  // namespace forehand::colregs

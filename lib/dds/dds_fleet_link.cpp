@@ -1,0 +1,237 @@
+#include "dds/dds_fleet_link.hpp"
+
+#include <dds/dds.h>
+
+#include <array>
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "envelope.h"
+
+namespace forehand::dds {
+
+namespace {
+
+// Owns one DDS entity; deleting a participant deletes everything under it.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t e, const char* what) : e_(e) {
+    if (e < 0) throw std::runtime_error(std::string("Cyclone DDS: ") + what + " failed: " + dds_strretcode(e));
+  }
+  Entity(Entity&& o) noexcept : e_(o.e_) { o.e_ = 0; }
+  Entity& operator=(Entity&& o) noexcept {
+    reset();
+    e_ = o.e_;
+    o.e_ = 0;
+    return *this;
+  }
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  ~Entity() { reset(); }
+  dds_entity_t get() const { return e_; }
+
+ private:
+  void reset() {
+    if (e_ > 0) dds_delete(e_);
+    e_ = 0;
+  }
+  dds_entity_t e_ = 0;
+};
+
+// Owns a dds_qos_t.
+struct Qos {
+  dds_qos_t* q = dds_create_qos();
+  Qos() = default;
+  Qos(const Qos&) = delete;
+  Qos& operator=(const Qos&) = delete;
+  ~Qos() { dds_delete_qos(q); }
+};
+
+const char* topic_name(app::Lane lane) {
+  switch (lane) {
+    case app::Lane::reports: return "forehand_reports";
+    case app::Lane::commands: return "forehand_commands";
+    case app::Lane::mission: return "forehand_mission";
+  }
+  return "forehand_reports";
+}
+
+void lane_qos(app::Lane lane, dds_qos_t* q) {
+  switch (lane) {
+    case app::Lane::reports:
+      dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 64);
+      break;
+    case app::Lane::commands:
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 256);
+      break;
+    case app::Lane::mission:
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+      dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
+      // Late joiners get the durability service's history, not the writer's (PLATFORM.md).
+      dds_qset_durability_service(q, 0, DDS_HISTORY_KEEP_LAST, 16, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED);
+      break;
+  }
+}
+
+std::string text(const char* s) { return s ? std::string(s) : std::string(); }
+
+}  // namespace
+
+std::string localhost_config(const std::vector<std::string>& peers) {
+  std::string p = "<Peer Address=\"127.0.0.1\"/>";
+  for (const auto& a : peers) p += "<Peer Address=\"" + a + "\"/>";
+  // With peers on other machines the real interface is needed; without, loopback only.
+  const std::string iface = peers.empty() ? "<NetworkInterface name=\"lo\"/>" : "<NetworkInterface autodetermine=\"true\"/>";
+  return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General>"
+         "<Interfaces>" + iface + "</Interfaces><AllowMulticast>false</AllowMulticast>"
+         "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+         "<MaxAutoParticipantIndex>200</MaxAutoParticipantIndex><Peers>" +
+         p + "</Peers></Discovery></Domain></CycloneDDS>";
+}
+
+struct DdsFleetLink::Impl {
+  DdsOptions opt;
+  Entity participant;
+  Entity publisher, subscriber;
+  std::array<Entity, 3> topics, writers, readers;
+  Entity waitset;
+  Entity guard;
+  std::thread thread;
+  std::mutex mutex;
+  std::vector<app::Envelope> inbox;
+  std::atomic<int64_t> sent{0}, received{0};
+
+  bool for_me(const fhdds_Envelope& e) const {
+    const std::string dest = text(e.destination);
+    return text(e.origin) != opt.node && (dest == "all" || dest == opt.node);
+  }
+
+  void drain(int lane) {
+    void* samples[16] = {nullptr};
+    dds_sample_info_t infos[16];
+    for (;;) {
+      const dds_return_t n = dds_take(readers[lane].get(), samples, infos, 16, 16);
+      if (n <= 0) return;
+      std::lock_guard<std::mutex> lock(mutex);
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (!infos[i].valid_data) continue;
+        const auto* e = static_cast<const fhdds_Envelope*>(samples[i]);
+        if (!for_me(*e)) continue;
+        app::Envelope out;
+        out.origin = text(e->origin);
+        out.destination = text(e->destination);
+        out.channel = text(e->channel);
+        out.payload.assign(e->payload._buffer, e->payload._buffer + e->payload._length);
+        out.lane = static_cast<app::Lane>(lane);
+        inbox.push_back(std::move(out));
+        ++received;
+      }
+      dds_return_loan(readers[lane].get(), samples, n);
+    }
+  }
+
+  void run() {
+    dds_attach_t triggered[4];
+    for (;;) {
+      const dds_return_t n = dds_waitset_wait(waitset.get(), triggered, 4, DDS_SECS(1));
+      if (n < 0) return;
+      bool stop = false;
+      dds_triggered(guard.get());
+      dds_read_guardcondition(guard.get(), &stop);
+      if (stop) return;
+      for (int lane = 0; lane < 3; ++lane) drain(lane);
+    }
+  }
+};
+
+DdsFleetLink::DdsFleetLink(const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.opt = options;
+  // Cyclone reads its configuration from CYCLONEDDS_URI (inline XML allowed); never let it
+  // default to multicast on eth0 (PLATFORM.md).
+  if (!std::getenv("CYCLONEDDS_URI") || !options.config.empty()) {
+    setenv("CYCLONEDDS_URI", (options.config.empty() ? localhost_config() : options.config).c_str(), 1);
+  }
+  m.participant = Entity(dds_create_participant(static_cast<dds_domainid_t>(options.domain), nullptr, nullptr),
+                         "create participant");
+  Qos pubsub;
+  const char* partition = options.mission_id.c_str();
+  dds_qset_partition(pubsub.q, 1, &partition);
+  m.publisher = Entity(dds_create_publisher(m.participant.get(), pubsub.q, nullptr), "create publisher");
+  m.subscriber = Entity(dds_create_subscriber(m.participant.get(), pubsub.q, nullptr), "create subscriber");
+  m.waitset = Entity(dds_create_waitset(m.participant.get()), "create waitset");
+  m.guard = Entity(dds_create_guardcondition(m.participant.get()), "create guard condition");
+  dds_waitset_attach(m.waitset.get(), m.guard.get(), 0);
+  for (int lane = 0; lane < 3; ++lane) {
+    Qos q;
+    lane_qos(static_cast<app::Lane>(lane), q.q);
+    m.topics[lane] = Entity(dds_create_topic(m.participant.get(), &fhdds_Envelope_desc, topic_name(static_cast<app::Lane>(lane)), q.q, nullptr),
+                            "create topic");
+    m.writers[lane] = Entity(dds_create_writer(m.publisher.get(), m.topics[lane].get(), q.q, nullptr), "create writer");
+    Qos rq;
+    lane_qos(static_cast<app::Lane>(lane), rq.q);
+    dds_qset_ignorelocal(rq.q, DDS_IGNORELOCAL_PARTICIPANT);
+    m.readers[lane] = Entity(dds_create_reader(m.subscriber.get(), m.topics[lane].get(), rq.q, nullptr), "create reader");
+    const dds_entity_t rc = dds_create_readcondition(m.readers[lane].get(), DDS_ANY_STATE);
+    if (rc < 0) throw std::runtime_error(std::string("Cyclone DDS: create read condition failed: ") + dds_strretcode(rc));
+    dds_waitset_attach(m.waitset.get(), rc, lane + 1);
+  }
+  m.thread = std::thread([&m] { m.run(); });
+}
+
+DdsFleetLink::~DdsFleetLink() {
+  dds_set_guardcondition(impl_->guard.get(), true);
+  if (impl_->thread.joinable()) impl_->thread.join();
+  // Entities are deleted by their owners in reverse order; the participant goes last.
+}
+
+void DdsFleetLink::send(const app::Envelope& e) {
+  fhdds_Envelope msg{};
+  msg.origin = const_cast<char*>(e.origin.c_str());
+  msg.destination = const_cast<char*>(e.destination.c_str());
+  msg.channel = const_cast<char*>(e.channel.c_str());
+  msg.payload._buffer = const_cast<uint8_t*>(e.payload.data());
+  msg.payload._length = static_cast<uint32_t>(e.payload.size());
+  msg.payload._maximum = msg.payload._length;
+  msg.payload._release = false;
+  const int lane = static_cast<int>(e.lane);
+  if (dds_write(impl_->writers[lane].get(), &msg) >= 0) ++impl_->sent;
+}
+
+std::vector<app::Envelope> DdsFleetLink::receive() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<app::Envelope> out;
+  out.swap(impl_->inbox);
+  return out;
+}
+
+std::string DdsFleetLink::describe() const {
+  return "Cyclone DDS domain " + std::to_string(impl_->opt.domain) + ", partition " + impl_->opt.mission_id + ": " +
+         std::to_string(impl_->sent.load()) + " sent, " + std::to_string(impl_->received.load()) + " received";
+}
+
+std::unique_ptr<app::FleetLink> make_link(const mission::Mission& m, const std::string& node) {
+  DdsOptions o;
+  o.domain = m.dds_domain;
+  o.mission_id = m.id;
+  o.node = node;
+  std::vector<std::string> peers;
+  std::stringstream ss(m.dds_peers);
+  std::string p;
+  while (std::getline(ss, p, ','))
+    if (!p.empty()) peers.push_back(p);
+  if (!peers.empty()) o.config = localhost_config(peers);
+  return std::make_unique<DdsFleetLink>(o);
+}
+
+}  // namespace forehand::dds

@@ -1,0 +1,15 @@
+# forehand_shoreside: the shoreside group's app classes plus one executable per app.
+file(GLOB_RECURSE SHORE_SOURCES CONFIGURE_DEPENDS *.cpp)
+list(FILTER SHORE_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(forehand_shoreside STATIC ${SHORE_SOURCES})
+target_include_directories(forehand_shoreside PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(forehand_shoreside PUBLIC forehand_runtime)
+
+add_executable(forehand-shore-bridge bridge/main.cpp)
+target_link_libraries(forehand-shore-bridge PRIVATE forehand_shoreside forehand_dds)
+foreach(app comms collisions)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/main.cpp)
+    add_executable(forehand-${app} ${app}/main.cpp)
+    target_link_libraries(forehand-${app} PRIVATE forehand_shoreside)
+  endif()
+endforeach()

@@ -1,0 +1,93 @@
+#include "shoreside/bridge/shore_bridge_app.hpp"
+
+#include <fhmsg/command_t.hpp>
+#include <fhmsg/relayed_report_t.hpp>
+
+#include "mission/yaml_fields.hpp"
+
+namespace forehand::shoreside {
+
+namespace {
+template <class T>
+std::vector<uint8_t> encode(const T& msg) {
+  std::vector<uint8_t> out(static_cast<size_t>(msg.getEncodedSize()));
+  msg.encode(out.data(), 0, static_cast<int>(out.size()));
+  return out;
+}
+}  // namespace
+
+ShoreBridgeApp::ShoreBridgeApp(const mission::Mission& m, ShoreBridgeConfig config)
+    : App("shoreside"), config_(config), mission_id_(m.id) {
+  YAML::Emitter e;
+  e << m.root;
+  mission_text_ = e.c_str();
+}
+
+void ShoreBridgeApp::send(const std::string& to, const std::string& channel, app::Lane lane, std::vector<uint8_t> payload) {
+  if (!link_) return;
+  app::Envelope e;
+  e.origin = "shoreside";
+  e.destination = to;
+  e.channel = channel;
+  e.lane = lane;
+  e.payload = std::move(payload);
+  link_->send(e);
+  ++out_;
+}
+
+void ShoreBridgeApp::on_attach(app::Bus& bus) {
+  bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) {
+    send(c.target.empty() ? "all" : c.target, "COMMAND", app::Lane::commands, encode(c));
+  });
+  bus.subscribe<fhmsg::relayed_report_t>("NODE_REPORT_RELAY", [this](const fhmsg::relayed_report_t& r) {
+    send(r.to, "NODE_REPORT", app::Lane::reports, encode(r.report));
+  });
+}
+
+void ShoreBridgeApp::iterate(double) {
+  if (!link_) return;
+  if (!announced_) {
+    // Mission information for late joiners (transient-local): the mission as the shoreside runs it.
+    send("all", "MISSION", app::Lane::mission, std::vector<uint8_t>(mission_text_.begin(), mission_text_.end()));
+    announced_ = true;
+  }
+  for (const auto& e : link_->receive()) {
+    if (e.channel != "NODE_REPORT" && e.channel != "COMMAND_ACK" && e.channel != "APPCAST") continue;
+    bus().publish_raw(e.channel, e.payload);
+    ++from_vessel_[e.origin];
+  }
+}
+
+void ShoreBridgeApp::report(app::Report& out) const {
+  out.lines.push_back("mission id " + mission_id_ + ", " + std::to_string(out_) + " sent to vessels");
+  for (const auto& [v, n] : from_vessel_) out.lines.push_back("  from " + v + ": " + std::to_string(n));
+  if (link_) out.lines.push_back(link_->describe());
+  if (!link_) out.warnings.push_back("no fleet link");
+}
+
+const app::AppInfo& ShoreBridgeApp::info() {
+  static const app::AppInfo i{
+      "shore-bridge",
+      "pShare / uFldShoreBroker",
+      "the shoreside's link to every vessel over Cyclone DDS",
+      {{"COMMAND", "fhmsg.command_t", "commands from the CLI, sent to their target", "target=all verb=DEPLOY"},
+       {"NODE_REPORT_RELAY", "fhmsg.relayed_report_t", "comms' relay decisions, sent to one vessel each", "to=abe report.name=ben"}},
+      {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20"},
+       {"COMMAND_ACK", "fhmsg.command_ack_t", "vessels' acknowledgements", "vessel=abe verb=DEPLOY accepted=true"},
+       {"APPCAST", "fhmsg.appcast_t", "every vessel app's status", "app=helm node=abe"}},
+      [](std::ostream& os) {
+        os << "shoreside:\n  bridge:\n";
+        mission::print_example(os, 4, ShoreBridgeConfig{});
+      },
+      [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
+        const YAML::Node shore = m.root["shoreside"];
+        const YAML::Node block = shore && shore.IsMap() ? shore["bridge"] : YAML::Node();
+        ShoreBridgeConfig c;
+        mission::read_block(block, m.file, "shoreside.bridge", c);
+        return std::make_unique<ShoreBridgeApp>(m, c);
+      },
+      true};
+  return i;
+}
+
+}  // namespace forehand::shoreside

@@ -1,0 +1,91 @@
+#include "shoreside/collisions/collisions_app.hpp"
+
+#include <fhmsg/encounter_t.hpp>
+#include <fhmsg/node_report_t.hpp>
+
+#include <sstream>
+
+#include "clock/clock.hpp"
+#include "mission/yaml_fields.hpp"
+#include "shoreside/fleet_report.hpp"
+
+namespace forehand::shoreside {
+
+namespace {
+CollisionsConfig resolve(CollisionsConfig c) {
+  std::stringstream ss(c.ignore_groups);
+  std::string g;
+  while (std::getline(ss, g, ','))
+    if (!g.empty()) c.params.ignore_groups.push_back(g);
+  encounter::validate(c.params);
+  return c;
+}
+}  // namespace
+
+CollisionsApp::CollisionsApp(CollisionsConfig config) : App("shoreside"), config_(resolve(config)), detector_(config_.params) {}
+
+void CollisionsApp::on_attach(app::Bus& bus) {
+  bus.subscribe<fhmsg::node_report_t>("NODE_REPORT", [this](const fhmsg::node_report_t& r) {
+    try {
+      detector_.add(to_fleet_report(r));
+    } catch (const std::invalid_argument&) {
+      ++rejected_;
+    }
+  });
+}
+
+void CollisionsApp::iterate(double) {
+  for (const auto& e : detector_.take_events()) {
+    const auto& t = detector_.totals();
+    fhmsg::encounter_t m;
+    m.utime = clock::to_utime(e.t_cpa);
+    m.a = e.a;
+    m.b = e.b;
+    m.cpa = e.cpa;
+    m.event_class = encounter::to_string(e.event_class);
+    m.x = e.x;
+    m.y = e.y;
+    // alogcd's "Encounters" counts every event, near misses and collisions included.
+    m.encounters = t.events.count;
+    m.near_misses = t.near_misses.count + t.collisions.count;
+    m.collisions = t.collisions.count;
+    bus().publish("ENCOUNTER", m);
+  }
+}
+
+void CollisionsApp::report(app::Report& out) const {
+  const auto& t = detector_.totals();
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(1);
+  os << "Encounters: " << t.events.count << " (avg " << t.events.mean_cpa() << " m)  Near Misses: "
+     << t.near_misses.count + t.collisions.count << "  Collisions: " << t.collisions.count;
+  out.lines.push_back(os.str());
+  if (t.worst_collision) out.warnings.push_back("collision " + t.worst_collision->a + "/" + t.worst_collision->b);
+  if (rejected_) out.warnings.push_back(std::to_string(rejected_) + " invalid node report(s) rejected");
+}
+
+const app::AppInfo& CollisionsApp::info() {
+  static const app::AppInfo i{
+      "collisions",
+      "uFldCollisionDetect",
+      "encounter, near-miss and collision events between vessels",
+      {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20"}},
+      {{"ENCOUNTER", "fhmsg.encounter_t", "one event per pass with CPA inside encounter_range, with running totals",
+        "a=abe b=nelson cpa=12.4 event_class=encounter encounters=3"}},
+      [](std::ostream& os) {
+        os << "shoreside:\n  collisions:\n";
+        mission::print_example(os, 4, CollisionsConfig{});
+      },
+      [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
+        const YAML::Node shore = m.root["shoreside"];
+        const YAML::Node block = shore && shore.IsMap() ? shore["collisions"] : YAML::Node();
+        return std::make_unique<CollisionsApp>(mission::read_checked_block(
+            block, m.file, "shoreside.collisions", CollisionsConfig{}, [](const CollisionsConfig& c) { resolve(c); },
+            "0 <= collision_range <= near_miss_range <= encounter_range"));
+      },
+      true};
+  return i;
+}
+
+}  // namespace forehand::shoreside

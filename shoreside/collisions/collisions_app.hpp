@@ -1,0 +1,48 @@
+#pragma once
+// forehand-collisions (uFldCollisionDetect): pairwise encounter, near-miss and collision events
+// from every vessel's node reports, with the true CPA between successive reports.
+
+#include "app/app.hpp"
+#include "encounter/encounter_detector.hpp"
+#include "mission/fields.hpp"
+
+namespace forehand::shoreside {
+
+struct CollisionsConfig {
+  encounter::EncounterParams params;
+  std::string ignore_groups;  // comma-separated; a pair is skipped only when both groups are listed
+  double rate = 4;            // Hz
+};
+
+template <class V>
+void visit(V& v, CollisionsConfig& c) {
+  using mission::Limits;
+  v("rate", c.rate, "iterations per mission second", Limits{0, 100, true, false});
+  v("encounter_range", c.params.encounter_range, "a pass with CPA within this is an encounter, metres", Limits::at_least(0));
+  v("near_miss_range", c.params.near_miss_range, "... a near miss, metres", Limits::at_least(0));
+  v("collision_range", c.params.collision_range, "... a collision, metres", Limits::at_least(0));
+  v("swing_range", c.params.swing_range, "hysteresis between closing and opening, metres", Limits::at_least(0));
+  v("max_gap", c.params.max_gap, "reports farther apart than this are not joined, seconds", Limits::above(0));
+  v("ignore_groups", c.ignore_groups, "comma-separated groups; pairs with both groups listed are not checked");
+}
+
+class CollisionsApp : public app::App {
+ public:
+  explicit CollisionsApp(CollisionsConfig config);
+  static const app::AppInfo& info();
+
+  void iterate(double now) override;
+  double rate_hz() const override { return config_.rate; }
+  std::string kind() const override { return "collisions"; }
+  void report(app::Report& out) const override;
+
+ protected:
+  void on_attach(app::Bus& bus) override;
+
+ private:
+  CollisionsConfig config_;
+  encounter::EncounterDetector detector_;
+  int64_t rejected_ = 0;
+};
+
+}  // namespace forehand::shoreside

@@ -1,0 +1,29 @@
+#include "shoreside/shoreside_apps.hpp"
+
+#include "mission/yaml_fields.hpp"
+#include "shoreside/bridge/shore_bridge_app.hpp"
+#include "shoreside/collisions/collisions_app.hpp"
+#include "shoreside/comms/comms_app.hpp"
+
+namespace forehand::shoreside {
+
+const std::vector<const app::AppInfo*>& shoreside_apps() {
+  static const std::vector<const app::AppInfo*> apps{&ShoreBridgeApp::info(), &CommsApp::info(), &CollisionsApp::info()};
+  return apps;
+}
+
+void validate_shoreside(const mission::Mission& m) {
+  const YAML::Node shore = m.root["shoreside"];
+  if (shore && !shore.IsNull()) {
+    mission::YamlReader r(shore, m.file, "shoreside");
+    if (!shore.IsMap()) r.fail(shore, "", "expected a mapping", "bridge, comms, collisions");
+    r.child("bridge");
+    r.child("comms");
+    r.child("collisions");
+    r.finish();
+  }
+  const mission::VesselSpec spec = mission::shoreside_spec(m);
+  for (const auto* info : shoreside_apps()) info->make(m, spec);
+}
+
+}  // namespace forehand::shoreside

@@ -1,0 +1,66 @@
+#include "vehicles/bridge/bridge_app.hpp"
+
+#include "mission/yaml_fields.hpp"
+
+namespace forehand::vehicles {
+
+BridgeApp::BridgeApp(const mission::VesselSpec& vessel, BridgeConfig config) : App(vessel.name), config_(config) {}
+
+void BridgeApp::forward(const std::string& channel, app::Lane lane, const uint8_t* data, int size) {
+  if (!link_) return;
+  app::Envelope e;
+  e.origin = node();
+  e.destination = "shoreside";
+  e.channel = channel;
+  e.lane = lane;
+  e.payload.assign(data, data + size);
+  link_->send(e);
+  ++out_;
+}
+
+void BridgeApp::on_attach(app::Bus& bus) {
+  bus.subscribe_raw("NODE_REPORT_LOCAL", [this](const uint8_t* d, int n) { forward("NODE_REPORT", app::Lane::reports, d, n); });
+  bus.subscribe_raw("COMMAND_ACK", [this](const uint8_t* d, int n) { forward("COMMAND_ACK", app::Lane::commands, d, n); });
+  bus.subscribe_raw("APPCAST", [this](const uint8_t* d, int n) { forward("APPCAST", app::Lane::reports, d, n); });
+}
+
+void BridgeApp::iterate(double now) {
+  if (!link_) return;
+  for (const auto& e : link_->receive()) {
+    // Only what a vessel may be told: other vessels' reports and commands. Anything else on the
+    // link (a newer peer, a stray writer) is dropped rather than put on the vessel's bus.
+    if (e.channel != "NODE_REPORT" && e.channel != "COMMAND") continue;
+    bus().publish_raw(e.channel, e.payload);
+    ++in_;
+    last_inbound_ = now;
+  }
+}
+
+void BridgeApp::report(app::Report& out) const {
+  out.lines.push_back("to shoreside: " + std::to_string(out_) + "  from shoreside: " + std::to_string(in_));
+  if (link_) out.lines.push_back(link_->describe());
+  if (!link_) out.warnings.push_back("no fleet link");
+}
+
+const app::AppInfo& BridgeApp::info() {
+  static const app::AppInfo i{
+      "bridge",
+      "pShare / uFldNodeBroker",
+      "the vessel's link to the shoreside over Cyclone DDS",
+      {{"NODE_REPORT_LOCAL", "fhmsg.node_report_t", "own node report, sent to the shoreside", "name=henry x=12 y=-40"},
+       {"COMMAND_ACK", "fhmsg.command_ack_t", "acknowledgements, sent to the shoreside", "vessel=henry verb=DEPLOY"},
+       {"APPCAST", "fhmsg.appcast_t", "every app's status, sent to the shoreside", "app=helm node=henry"}},
+      {{"NODE_REPORT", "fhmsg.node_report_t", "other vessels' reports relayed by shoreside comms", "name=abe x=80 y=20"},
+       {"COMMAND", "fhmsg.command_t", "commands from the shoreside", "target=all verb=DEPLOY"}},
+      [](std::ostream& os) {
+        os << "vessels:\n  - name: henry\n    bridge:\n";
+        mission::print_example(os, 6, BridgeConfig{});
+      },
+      [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
+        return std::make_unique<BridgeApp>(v, mission::read_checked_block(v.bridge, m.file, v.path + ".bridge", BridgeConfig{},
+                                                                          [](const BridgeConfig&) {}, ""));
+      }};
+  return i;
+}
+
+}  // namespace forehand::vehicles

@@ -1,0 +1,213 @@
+#include "vehicles/density/density_app.hpp"
+
+#include <fhmsg/density_t.hpp>
+#include <fhmsg/nav_t.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "clock/clock.hpp"
+#include "mission/yaml_fields.hpp"
+
+namespace forehand::vehicles {
+
+namespace {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// Shortest text: "0.1", "1", "5" (MOOS doubleToStringX).
+std::string trimmed(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+DensityConfig read_config(const mission::Mission& m, const mission::VesselSpec& v) {
+  return mission::read_checked_block(
+      v.density, m.file, v.path + ".density", DensityConfig{}, [](DensityConfig& c) { counter_params(c); },
+      "see forehand-density --example");
+}
+
+}  // namespace
+
+density::CounterParams counter_params(const DensityConfig& c) {
+  density::CounterParams p;
+  p.method = density::method_from_string(c.method);
+  p.range_limit = c.range_limit;
+  p.step = c.step_size;
+  p.max_speed = c.max_speed;
+  p.speed_step = c.speed_step;
+  p.utility = c.utility;
+  density::validate(p);
+  return p;
+}
+
+DensityApp::DensityApp(const mission::VesselSpec& vessel, DensityConfig config)
+    : App(vessel.name), config_(std::move(config)), counter_(counter_params(config_)) {}
+
+void DensityApp::on_attach(app::Bus& bus) {
+  bus.subscribe<fhmsg::nav_t>("NAV", [this](const fhmsg::nav_t& n) {
+    own_ = {n.x, n.y};
+    own_heading_ = n.heading;
+    own_speed_ = n.speed;
+    nav_ok_ = true;
+  });
+  bus.subscribe<fhmsg::node_report_t>("NODE_REPORT", [this](const fhmsg::node_report_t& r) { on_node_report(r); });
+  bus.subscribe<fhmsg::visual_t>("VISUAL", [this](const fhmsg::visual_t& v) { on_visual(v); });
+}
+
+void DensityApp::on_node_report(const fhmsg::node_report_t& r) {
+  if (r.name == node() || r.name.empty()) return;
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.heading) || !std::isfinite(r.speed)) return;
+  Contact& c = contacts_[r.name];
+  c.report = r;
+  c.heard = static_cast<double>(r.utime) * 1e-6;
+}
+
+void DensityApp::on_visual(const fhmsg::visual_t& v) {
+  if (v.label != config_.goal_label || (!v.vessel.empty() && v.vessel != node())) return;
+  if (v.active && v.n >= 1 && v.xs.size() >= 1 && v.ys.size() >= 1) {
+    goal_ = geom::Vec2{v.xs[0], v.ys[0]};
+    goal_source_ = v.source;
+  } else if (!v.active && v.source == goal_source_) {
+    goal_.reset();
+  }
+}
+
+void DensityApp::iterate(double now) {
+  for (auto it = contacts_.begin(); it != contacts_.end();) {
+    if (now - it->second.heard > config_.contact_max_age) {
+      it = contacts_.erase(it);
+      ++expired_;
+    } else {
+      ++it;
+    }
+  }
+  if (!nav_ok_) {
+    idle_reason_ = "no NAV yet";
+    return;
+  }
+  if (!goal_) {
+    idle_reason_ = "no goal: no VISUAL '" + config_.goal_label + "' from the helm yet";
+    return;
+  }
+  idle_reason_.clear();
+
+  // Each contact dead-reckoned from its report to now: the transit starts now for everyone.
+  std::vector<density::ContactState> states;
+  states.reserve(contacts_.size());
+  names_.clear();
+  for (const auto& [name, c] : contacts_) {
+    const double dt = std::max(0.0, now - c.heard);
+    const geom::Vec2 p = geom::Vec2{c.report.x, c.report.y} + geom::velocity(c.report.heading, c.report.speed) * dt;
+    states.push_back({p, c.report.heading, std::max(0.0, c.report.speed)});
+    names_.push_back(name);
+  }
+  last_ = counter_.count(own_, *goal_, states);
+  last_time_ = now;
+
+  fhmsg::density_t d;
+  d.utime = clock::to_utime(now);
+  d.vessel = node();
+  d.method = config_.method;
+  d.range_limit = config_.range_limit;
+  d.own_x = own_.x();
+  d.own_y = own_.y();
+  d.goal_x = goal_->x();
+  d.goal_y = goal_->y();
+  d.num_speeds = static_cast<int32_t>(last_.size());
+  for (const auto& s : last_) {
+    d.speeds.push_back(s.speed);
+    d.peak.push_back(s.peak);
+    d.peak_time.push_back(s.peak_time);
+    d.utility.push_back(s.utility);
+    const bool any = s.closest >= 0;
+    d.min_range.push_back(any ? s.min_range : -1.0);
+    d.closest.push_back(any ? names_[static_cast<size_t>(s.closest)] : "");
+  }
+  d.num_contacts = static_cast<int32_t>(states.size());
+  bus().publish("DENSITY", d);
+  ++published_;
+}
+
+std::string DensityApp::density_count_string(const std::vector<density::SpeedCount>& t) {
+  std::string out;
+  for (const auto& s : t) out += (out.empty() ? "" : ",") + trimmed(s.speed) + ":" + std::to_string(s.peak);
+  return out;
+}
+
+std::string DensityApp::density_util_string(const std::vector<density::SpeedCount>& t) {
+  std::string out;
+  for (const auto& s : t) out += (out.empty() ? "" : ",") + trimmed(s.speed) + ":" + trimmed(s.utility);
+  return out;
+}
+
+void DensityApp::report(app::Report& out) const {
+  auto& L = out.lines;
+  L.push_back("method " + config_.method + ", range_limit " + trimmed(config_.range_limit) + " m" +
+              (config_.method == "stepped" ? ", step " + trimmed(config_.step_size) + " s" : "") + ", " +
+              std::to_string(counter_.speeds().size()) + " speeds " + trimmed(counter_.speeds().front()) + ".." +
+              trimmed(counter_.speeds().back()) + " m/s, contacts expire after " + trimmed(config_.contact_max_age) + " s");
+  L.push_back(nav_ok_ ? "ownship: x=" + fixed(own_.x(), 1) + " y=" + fixed(own_.y(), 1) + " hdg=" + fixed(own_heading_, 1) +
+                            " spd=" + fixed(own_speed_, 2)
+                      : "ownship: no NAV yet");
+  L.push_back(goal_ ? "goal: x=" + fixed(goal_->x(), 1) + " y=" + fixed(goal_->y(), 1) + " (from " + goal_source_ +
+                          ", " + fixed(nav_ok_ ? (*goal_ - own_).norm() : 0.0, 1) + " m away)"
+                    : "goal: none");
+  L.push_back("contacts: " + std::to_string(contacts_.size()) + " (" + std::to_string(expired_) + " expired so far)");
+  if (!contacts_.empty()) {
+    L.push_back("  name         x        y      hdg    spd   heard");
+    for (const auto& [name, c] : contacts_) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "  %-10s %8.1f %8.1f %6.1f %6.2f %7.1f", name.c_str(), c.report.x, c.report.y,
+                    c.report.heading, c.report.speed, c.heard);
+      L.push_back(buf);
+    }
+  }
+  if (!idle_reason_.empty()) {
+    L.push_back("idle: " + idle_reason_);
+    return;
+  }
+  L.push_back("last table at t=" + fixed(last_time_, 1) + ", " + std::to_string(published_) + " published");
+  L.push_back("  speed  peak  closest      min range  utility");
+  for (const auto& s : last_) {
+    const bool any = s.closest >= 0;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %5.2f  %4d  %-10s  %9s  %7s", s.speed, s.peak,
+                  any ? names_[static_cast<size_t>(s.closest)].c_str() : "-", any ? fixed(s.min_range, 1).c_str() : "-",
+                  trimmed(s.utility).c_str());
+    L.push_back(buf);
+  }
+  L.push_back("DENSITY_COUNT = \"" + density_count_string(last_) + "\"");
+  L.push_back("DENSITY_UTIL = \"" + density_util_string(last_) + "\"");
+}
+
+const app::AppInfo& DensityApp::info() {
+  static const app::AppInfo i{
+      "density",
+      "pTrafficDensity",
+      "predicted peak traffic density per candidate speed on the straight run to the goal; publishes DENSITY",
+      {{"NAV", "fhmsg.nav_t", "ownship pose", "x=-250 y=-75 heading=90 speed=2.3"},
+       {"NODE_REPORT", "fhmsg.node_report_t", "other vessels relayed by shoreside comms (own name skipped)",
+        "name=abe x=67 y=80 heading=180 speed=1.6"},
+       {"VISUAL", "fhmsg.visual_t", "the helm's goal: the point labelled goal_label",
+        "source=waypt_transit label=next_point kind=point xs=[420] ys=[-75]"}},
+      {{"DENSITY", "fhmsg.density_t", "per speed: peak, utility, min range, closest contact, at rate",
+        "method=exact range_limit=70 speeds=[0.1..5] peak=[0,..,2] utility=[100,..,60]"}},
+      [](std::ostream& os) {
+        os << "vessels:\n  - name: nelson\n    port: 7601\n    density:\n";
+        mission::print_example(os, 6, DensityConfig{});
+      },
+      [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
+        return std::make_unique<DensityApp>(v, read_config(m, v));
+      }};
+  return i;
+}
+
+}  // namespace forehand::vehicles

@@ -1,0 +1,72 @@
+#pragma once
+// forehand-density (pTrafficDensity): for every candidate speed, simulates ownship going
+// straight to its goal and every known contact dead-reckoned, and publishes the predicted peak
+// number of contacts within range_limit, the utilities, the closest approach and who gives it
+// on DENSITY at its rate.
+//
+// Inputs: NAV (ownship), NODE_REPORT (other vessels, relayed by shoreside comms; its own name
+// is skipped), VISUAL from the helm: the point labelled goal_label ("next_point", posted by the
+// waypoint behaviors when it changes) is the goal, as the thesis app took VIEW_POINT. An erase
+// (active = false) from the behavior that set the goal clears it. Without NAV or a goal nothing
+// is published, and the report says why.
+
+#include <fhmsg/node_report_t.hpp>
+#include <fhmsg/visual_t.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/app.hpp"
+#include "density/counter.hpp"
+#include "vehicles/density/density_config.hpp"
+
+namespace forehand::vehicles {
+
+class DensityApp : public app::App {
+ public:
+  DensityApp(const mission::VesselSpec& vessel, DensityConfig config);
+  static const app::AppInfo& info();
+
+  void iterate(double now) override;
+  double rate_hz() const override { return config_.rate; }
+  std::string kind() const override { return "density"; }
+  void report(app::Report& out) const override;
+
+  /// The last table computed (empty before the first).
+  const std::vector<density::SpeedCount>& last() const { return last_; }
+  size_t contacts() const { return contacts_.size(); }
+
+  /// MOOS-style strings of a table: "0.1:0,0.2:1,..." (peaks) and "0.1:100,0.2:80,..." (utilities).
+  static std::string density_count_string(const std::vector<density::SpeedCount>& t);
+  static std::string density_util_string(const std::vector<density::SpeedCount>& t);
+
+ protected:
+  void on_attach(app::Bus& bus) override;
+
+ private:
+  struct Contact {
+    fhmsg::node_report_t report;
+    double heard = 0;  // mission time of the report, s
+  };
+  void on_node_report(const fhmsg::node_report_t& r);
+  void on_visual(const fhmsg::visual_t& v);
+
+  DensityConfig config_;
+  density::DensityCounter counter_;
+  bool nav_ok_ = false;
+  geom::Vec2 own_{0, 0};
+  double own_heading_ = 0, own_speed_ = 0;
+  std::optional<geom::Vec2> goal_;
+  std::string goal_source_;
+  std::map<std::string, Contact> contacts_;
+  std::vector<std::string> names_;  // contact names of the last table, by index
+  std::vector<density::SpeedCount> last_;
+  double last_time_ = -1;
+  int64_t published_ = 0;
+  int64_t expired_ = 0;
+  std::string idle_reason_ = "not iterated yet";
+};
+
+}  // namespace forehand::vehicles

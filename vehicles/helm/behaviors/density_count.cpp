@@ -1,0 +1,137 @@
+#include "vehicles/helm/behaviors/density_count.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "ivp/zaic_vector.hpp"
+
+namespace forehand::vehicles {
+
+const char* to_string(DensityCountBehavior::Phase p) {
+  switch (p) {
+    case DensityCountBehavior::Phase::idle: return "idle";
+    case DensityCountBehavior::Phase::no_lane_ahead: return "lane not on the way to the goal";
+    case DensityCountBehavior::Phase::preplanned: return "pre-planned phase";
+    case DensityCountBehavior::Phase::planned: return "planned phase";
+    case DensityCountBehavior::Phase::past_transition: return "past the transition point";
+    case DensityCountBehavior::Phase::in_lane: return "in the lane";
+  }
+  return "?";
+}
+
+DensityCountBehavior::DensityCountBehavior(DensityCountConfig config)
+    : Behavior(config.common), config_(std::move(config)), lane_([&] {
+        try {
+          return density::ConvexPolygon(config_.polygon);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(std::string("polygon: ") + e.what());
+        }
+      }()) {}
+
+std::optional<ivp::Grid> DensityCountBehavior::run(const HelmContext& ctx) {
+  pos_ = ctx.pos;
+  have_points_ = false;
+  dist_.reset();
+  const fhmsg::density_t* d = ctx.density;
+  if (d == nullptr) {
+    phase_ = Phase::idle;
+    why_ = "no DENSITY received";
+    return std::nullopt;
+  }
+  if (!(ctx.density_age <= config_.max_density_age)) {
+    phase_ = Phase::idle;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "DENSITY stale (%.1f s old, max %.1f s)", ctx.density_age, config_.max_density_age);
+    why_ = buf;
+    return std::nullopt;
+  }
+  why_.clear();
+
+  const geom::Vec2 goal{d->goal_x, d->goal_y};
+  if (!goal_ || (goal - *goal_).norm() > 1e-6) {
+    goal_ = goal;  // a new leg: its own activation and transition points
+    past_activation_ = past_transition_ = false;
+  }
+  if (lane_.contains(ctx.pos)) {
+    phase_ = Phase::in_lane;
+    past_activation_ = past_transition_ = true;
+    return std::nullopt;
+  }
+  if (!past_transition_) {
+    const double to_goal = (goal - ctx.pos).norm();
+    const std::optional<double> hit = to_goal > 0 ? lane_.ray_distance(ctx.pos, (goal - ctx.pos) / to_goal) : std::nullopt;
+    if (!hit || *hit > to_goal) {
+      phase_ = Phase::no_lane_ahead;
+      return std::nullopt;
+    }
+    dist_ = *hit;
+    const geom::Vec2 dir = (goal - ctx.pos) / to_goal;
+    if (*hit <= config_.transition_distance) {
+      past_transition_ = true;
+    } else {
+      if (*hit < activation_distance()) past_activation_ = true;
+      apoint_ = ctx.pos + (*hit - activation_distance()) * dir;
+      tpoint_ = ctx.pos + (*hit - config_.transition_distance) * dir;
+      have_points_ = true;
+    }
+  }
+  if (past_transition_) {
+    phase_ = Phase::past_transition;
+    return std::nullopt;
+  }
+  if (!past_activation_) {
+    phase_ = Phase::preplanned;
+    return std::nullopt;
+  }
+
+  const size_t n = static_cast<size_t>(std::max(0, d->num_speeds));
+  if (n == 0 || d->speeds.size() < n || d->utility.size() < n) {
+    phase_ = Phase::idle;
+    why_ = "DENSITY has no speeds";
+    return std::nullopt;
+  }
+  ivp::Line speed_values;
+  try {
+    speed_values = ivp::zaic_vector(ctx.domain->speed, std::span<const double>(d->speeds.data(), n),
+                                    std::span<const double>(d->utility.data(), n));
+  } catch (const std::invalid_argument& e) {
+    phase_ = Phase::idle;
+    why_ = std::string("DENSITY table unusable: ") + e.what();
+    return std::nullopt;
+  }
+  phase_ = Phase::planned;
+  Eigen::Index best = 0;
+  best_utility_ = speed_values.maxCoeff(&best);
+  best_speed_ = ctx.domain->speed.value(static_cast<int>(best));
+  return ivp::from_speed(*ctx.domain, speed_values);
+}
+
+void DensityCountBehavior::status(std::vector<std::string>& lines) const {
+  char buf[256];
+  std::string s = name() + ": " + to_string(phase_);
+  if (!why_.empty()) s += ": " + why_;
+  if (dist_) {
+    std::snprintf(buf, sizeof buf, "; %.1f m to the lane (activation at %.1f, transition at %.1f)", *dist_,
+                  activation_distance(), config_.transition_distance);
+    s += buf;
+  }
+  if (phase_ == Phase::planned) {
+    std::snprintf(buf, sizeof buf, "; best speed %.2f m/s (utility %.0f)", best_speed_, best_utility_);
+    s += buf;
+  }
+  lines.push_back(s);
+}
+
+std::vector<Visual> DensityCountBehavior::visuals() const {
+  // An erased shape carries no points, so it does not change (and get re-sent) as ownship moves.
+  const auto shape = [](const char* label, const char* kind, bool on, std::vector<geom::Vec2> pts) {
+    return Visual{label, kind, on, on ? std::move(pts) : std::vector<geom::Vec2>{}};
+  };
+  const bool before_t = have_points_ && !past_transition_;
+  return {shape("lane", "polygon", true, lane_.vertices()),
+          shape("activation_point", "point", have_points_ && !past_activation_, {apoint_}),
+          shape("transition_point", "point", before_t, {tpoint_}),
+          shape("to_transition", "vector", before_t, {pos_, tpoint_})};
+}
+
+}  // namespace forehand::vehicles
