@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <iostream>
+#include <poll.h>
 #include <thread>
 
 #include "host/appcast.hpp"
@@ -81,11 +82,19 @@ int run_process(app::App& a, const ProcessOptions& opt) {
       if (next_appcast <= now) next_appcast = std::ceil(now / kAppcastPeriod) * kAppcastPeriod + kAppcastPeriod;
     }
     const double wake = clk.wall_at(std::min({next_iterate, next_appcast, opt.duration}));
-    double wait_ms = (wake - clock::WarpClock::wall_now()) * 1000.0;
-    wait_ms = std::clamp(wait_ms, 0.0, 100.0);  // wake at least every 100 ms to notice signals
-    if (lcm.handleTimeout(static_cast<int>(std::ceil(wait_ms))) < 0 && !stop_requested() && errno != EINTR) {
-      std::cerr << "forehand-" << a.kind() << ": LCM receive failed on " << opt.url << "\n";
+    // Wait on the bus with nanosecond resolution: at warp 20 a 20 Hz app has a 2.5 ms period,
+    // and LCM's whole-millisecond handleTimeout would lose a tick in three.
+    const double wait_s = std::clamp(wake - clock::WarpClock::wall_now(), 0.0, 0.1);  // >= 10 Hz to notice signals
+    timespec ts{static_cast<time_t>(wait_s), static_cast<long>((wait_s - std::floor(wait_s)) * 1e9)};
+    pollfd pfd{lcm.getFileno(), POLLIN, 0};
+    const int ready = ppoll(&pfd, 1, &ts, nullptr);
+    if (ready < 0 && errno != EINTR) {
+      std::cerr << "forehand-" << a.kind() << ": waiting on " << opt.url << " failed\n";
       break;
+    }
+    if (ready > 0) {
+      while (lcm.handleTimeout(0) > 0) {
+      }
     }
   }
   a.finish(clk.now());

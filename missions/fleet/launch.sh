@@ -3,7 +3,7 @@
 # Starts every group of the mission, deploys all vessels, runs until Ctrl-C.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-bin="$here/../../build/bin"
+bin="$(cd "$here" && git rev-parse --show-toplevel)/build/bin"
 warp="${1:-10}"
 mission="$here/${2:-five.yaml}"
 "$bin/forehand" launch "$mission" --warp "$warp" --duration 100000 &

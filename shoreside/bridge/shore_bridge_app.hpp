@@ -11,7 +11,7 @@
 namespace forehand::shoreside {
 
 struct ShoreBridgeConfig {
-  double rate = 20;  // Hz
+  double rate = 10;  // Hz
 };
 
 template <class V>

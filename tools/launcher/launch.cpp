@@ -32,6 +32,7 @@ struct Child {
   int status = 0;
   fs::path output;
   long peak_rss_kb = -1;  // VmHWM just before shutdown
+  std::vector<std::string> argv;
 };
 
 // The kernel's high-water mark of a process's resident memory, in KiB; -1 when unknown.
@@ -143,7 +144,7 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
     if (wanted(v.name)) communities.emplace_back(v.name, v.port);
   pid_t logger_group = 0;
   for (const auto& [name, port] : communities) {
-    Child c{"loggers", "logger", -1, true, 0, dir.apps() / ("logger_" + name + ".log")};
+    Child c{"loggers", "logger", -1, true, 0, dir.apps() / ("logger_" + name + ".log"), -1, {}};
     c.pid = spawn({"lcm-logger", "-q", "-f", "--flush-interval=200", "--lcm-url=" + mission::udpm_url(m, port) + "&recv_buf_size=4194304",
                    dir.log_of(name).string()},
                   c.output, logger_group);
@@ -163,11 +164,12 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   auto start_group = [&](const std::string& group_name, const std::vector<const app::AppInfo*>& apps) {
     pid_t group = 0;
     for (const auto* info : apps) {
-      Child c{group_name, info->kind, -1, true, 0, dir.apps() / (group_name + "_" + info->kind + ".log")};
+      Child c{group_name, info->kind, -1, true, 0, dir.apps() / (group_name + "_" + info->kind + ".log"), -1, {}};
       std::vector<std::string> argv{(opt.bin_dir / ("forehand-" + info->kind)).string(), mission_path.string(),
                                     "--warp", warp_text, "--wall0", wall0_text};
       if (!info->shoreside) argv.insert(argv.end(), {"--vessel", group_name});
       c.pid = spawn(argv, c.output, group);
+      c.argv = argv;
       if (c.pid < 0) std::cerr << "forehand launch: cannot start " << group_name << "/" << info->kind << "\n";
       if (group == 0) group = c.pid;
       children.push_back(c);
@@ -176,6 +178,12 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   if (wanted("shoreside")) start_group("shoreside", shoreside::shoreside_apps());
   for (const auto& v : m.vessels)
     if (wanted(v.name)) start_group(v.name, vehicles::vessel_apps());
+  // launch.json: the shared clock and every process, so a group or an app can be restarted by
+  // hand against the running mission (e.g. on another machine, or after a crash).
+  nlohmann::json info = {{"wall0", wall0}, {"warp", m.warp}, {"mission", mission_path.string()}, {"processes", nlohmann::json::array()}};
+  for (const auto& c : children)
+    info["processes"].push_back({{"group", c.group}, {"app", c.app}, {"pid", c.pid}, {"argv", c.argv}});
+  write_file_atomically(dir.root / "launch.json", info.dump(2) + "\n");
   if (!opt.quiet) {
     std::cerr << "forehand launch: " << m.vessels.size() << " vessel group(s), " << children.size()
               << " processes, warp " << m.warp << ", run directory " << dir.root.string() << "\n";

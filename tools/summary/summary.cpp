@@ -1,12 +1,15 @@
 #include "tools/summary/summary.hpp"
 
+#include <fhmsg/appcast_t.hpp>
 #include <fhmsg/encounter_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
 #include <fhmsg/nav_t.hpp>
+#include <fhmsg/node_report_t.hpp>
 #include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace forehand::tools {
@@ -25,6 +28,10 @@ struct VesselTally {
   std::string last_mode;
   nlohmann::json modes = nlohmann::json::array();
   int64_t events = 0;
+  // Other vessels' reports that reached this vessel (through shoreside comms): how many, and the
+  // largest range between this vessel and the reported position when one arrived.
+  std::map<std::string, int64_t> heard;
+  double max_heard_range = -1;
 };
 
 template <class T>
@@ -54,6 +61,11 @@ void tally_log(const std::filesystem::path& path, const std::string& vessel, Ves
       t.speed_sum += n.speed;
       ++t.nav_count;
       t.final = n;
+    } else if (ev->channel == "NODE_REPORT") {
+      fhmsg::node_report_t r;
+      if (!decode(ev, r) || r.name == vessel) continue;
+      ++t.heard[r.name];
+      if (t.have_nav) t.max_heard_range = std::max(t.max_heard_range, std::hypot(r.x - t.last_x, r.y - t.last_y));
     } else if (ev->channel == "HELM_STATE") {
       fhmsg::helm_state_t h;
       if (!decode(ev, h)) continue;
@@ -65,6 +77,29 @@ void tally_log(const std::filesystem::path& path, const std::string& vessel, Ves
         t.last_mode = mode;
       }
     }
+  }
+}
+
+// How well each app kept its configured rate, from its APPCASTs (the first 5 s are start-up).
+struct RateTally {
+  double rate = 0, min_ratio = 1e9, sum_ratio = 0;
+  int64_t n = 0;
+};
+
+void tally_rates(const std::filesystem::path& path, std::map<std::string, RateTally>& rates) {
+  if (!std::filesystem::exists(path)) return;
+  lcm::LogFile log(path.string(), "r");
+  if (!log.good()) return;
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    if (ev->channel != "APPCAST") continue;
+    fhmsg::appcast_t a;
+    if (!decode(ev, a) || a.utime < 5'000'000 || !(a.rate_hz > 0)) continue;
+    RateTally& r = rates[a.node + "/" + a.app];
+    r.rate = a.rate_hz;
+    const double ratio = a.measured_hz / a.rate_hz;
+    r.min_ratio = std::min(r.min_ratio, ratio);
+    r.sum_ratio += ratio;
+    ++r.n;
   }
 }
 
@@ -129,12 +164,34 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
     j["modes"] = t.modes;
     j["nav_samples"] = t.nav_count;
     j["log_events"] = t.events;
+    j["reports_heard"] = t.heard;
+    j["max_heard_range_m"] = t.max_heard_range;
     if (!t.have_nav) warnings.push_back(v.name + ": no NAV in the log");
     vessels[v.name] = j;
   }
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
   s["encounters"] = tally_encounters(dir.log_of("shoreside"));
+  // A vessel's apps' APPCASTs are in its own log (and, bridged, in the shoreside's): read each
+  // community's own log so every app is counted once.
+  std::map<std::string, RateTally> rates;
+  tally_rates(dir.log_of("shoreside"), rates);
+  for (const auto& v : m.vessels) {
+    std::map<std::string, RateTally> own;
+    tally_rates(dir.log_of(v.name), own);
+    for (auto& [k, r] : own) rates[k] = r;
+  }
+  nlohmann::json app_rates = nlohmann::json::object();
+  double worst = 1e9;
+  for (const auto& [k, r] : rates) {
+    if (!r.n) continue;
+    app_rates[k] = {{"rate_hz", r.rate}, {"min_ratio", r.min_ratio}, {"mean_ratio", r.sum_ratio / static_cast<double>(r.n)}};
+    // Judge an app by its mean rate over the run: a single 1 s window is a handful of ticks,
+    // so one late tick there says little (min_ratio keeps that detail).
+    worst = std::min(worst, r.sum_ratio / static_cast<double>(r.n));
+  }
+  s["app_rates"] = app_rates;
+  s["worst_rate_ratio"] = app_rates.empty() ? 0.0 : worst;
   s["warnings"] = warnings;
   return s;
 }

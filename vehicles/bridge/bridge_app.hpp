@@ -9,7 +9,7 @@
 namespace forehand::vehicles {
 
 struct BridgeConfig {
-  double rate = 20;  // Hz: how often the fleet link is drained onto the bus
+  double rate = 10;  // Hz: how often the fleet link is drained onto the bus
 };
 
 template <class V>
