@@ -101,6 +101,11 @@ VesselSpec shoreside_spec(const Mission& m) {
   return s;
 }
 
+YAML::Node shoreside_block(const Mission& m, const char* app) {
+  const YAML::Node shore = m.root["shoreside"];
+  return shore && shore.IsMap() ? shore[app] : YAML::Node();
+}
+
 std::string udpm_url(const Mission& m, int port) {
   return "udpm://" + m.multicast_group + ":" + std::to_string(port) + "?ttl=0";
 }

@@ -93,6 +93,9 @@ Mission parse_mission(const std::string& yaml_text, const std::string& file);
 /// so shoreside apps are built and hosted like vessel apps.
 VesselSpec shoreside_spec(const Mission& m);
 
+/// The block of one shoreside app (shoreside.<app>), or an undefined node when absent.
+YAML::Node shoreside_block(const Mission& m, const char* app);
+
 /// "udpm://<group>:<port>?ttl=0": ttl 0 keeps every packet on this host (PLATFORM.md).
 std::string udpm_url(const Mission& m, int port);
 

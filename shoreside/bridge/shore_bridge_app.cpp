@@ -80,8 +80,7 @@ const app::AppInfo& ShoreBridgeApp::info() {
         mission::print_example(os, 4, ShoreBridgeConfig{});
       },
       [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
-        const YAML::Node shore = m.root["shoreside"];
-        const YAML::Node block = shore && shore.IsMap() ? shore["bridge"] : YAML::Node();
+        const YAML::Node block = mission::shoreside_block(m, "bridge");
         ShoreBridgeConfig c;
         mission::read_block(block, m.file, "shoreside.bridge", c);
         return std::make_unique<ShoreBridgeApp>(m, c);

@@ -78,8 +78,7 @@ const app::AppInfo& CollisionsApp::info() {
         mission::print_example(os, 4, CollisionsConfig{});
       },
       [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
-        const YAML::Node shore = m.root["shoreside"];
-        const YAML::Node block = shore && shore.IsMap() ? shore["collisions"] : YAML::Node();
+        const YAML::Node block = mission::shoreside_block(m, "collisions");
         return std::make_unique<CollisionsApp>(mission::read_checked_block(
             block, m.file, "shoreside.collisions", CollisionsConfig{}, [](const CollisionsConfig& c) { resolve(c); },
             "0 <= collision_range <= near_miss_range <= encounter_range"));

@@ -56,8 +56,7 @@ const app::AppInfo& CommsApp::info() {
         mission::print_example(os, 4, CommsConfig{});
       },
       [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
-        const YAML::Node shore = m.root["shoreside"];
-        const YAML::Node block = shore && shore.IsMap() ? shore["comms"] : YAML::Node();
+        const YAML::Node block = mission::shoreside_block(m, "comms");
         return std::make_unique<CommsApp>(mission::read_checked_block(
             block, m.file, "shoreside.comms", CommsConfig{}, [](const CommsConfig& c) { comms::validate(c.params); },
             "see forehand-comms --example"));
