@@ -7,9 +7,8 @@
 # x offsets 67 / 97 / 61 / 91 (its test_mission draws).
 # Not yet modelled: the contacts' 1.3 m/s return leg (the helm has one speed per waypoint
 # behavior, so they shuttle at their outbound speed), AvdColregs (pwt 300, completed 70,
-# max_util_cpa 30, min_util_cpa 10, pwt_inner 20, pwt_outer 60) and the shoreside: comms range
-# 500 and collision ranges 70 / 15 / 5 come with the shoreside issue. Until shoreside comms
-# relays node reports, nelson's density app knows no contacts and DensityCount sees a flat table.
+# max_util_cpa 30, min_util_cpa 10, pwt_inner 20, pwt_outer 60). Shoreside as batch 6: comms
+# range 500, collision ranges 70 / 15 / 5, only ownship-contact pairs counted.
 #   forehand run missions/thesis/batch6_density.yaml
 name: batch6_density
 id: batch6-density
@@ -17,6 +16,9 @@ duration: 11000
 seed: 6
 warp: 15
 shoreside_port: 7600
+shoreside:
+  comms: {comms_range: 500, critical_range: 30, stale_time: 5}
+  collisions: {encounter_range: 70, near_miss_range: 15, collision_range: 5, ignore_groups: contacts}
 
 vessels:
   - name: nelson
