@@ -3,9 +3,8 @@
 // nelson's chosen speed in the planned phase avoids the predicted peak and its minimum range to
 // the group is larger than with DensityCount off (the control).
 //
-// Vessels learn of each other through shoreside comms, which this tree does not have yet, so
-// the test relays every vessel's NODE_REPORT_LOCAL to the other vessels' buses as NODE_REPORT
-// itself (TestOnlyNodeReportRelay). It is test scaffolding, not product code.
+// The whole fleet path runs: vessel bridges, the in-memory fleet link, the shoreside bridge and
+// shoreside comms (range 1000 m, so every contact is known as in the thesis's 500 m set-up).
 
 #include <fhmsg/density_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
@@ -22,6 +21,7 @@
 
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
+#include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
 
 namespace forehand {
@@ -29,6 +29,8 @@ namespace {
 
 std::string mission_text(bool density_on) {
   std::string s = R"(name: density_crossing
+shoreside:
+  comms: {comms_range: 1000, critical_range: 30, stale_time: 5}
 vessels:
   - name: nelson
     port: 7601
@@ -57,14 +59,6 @@ vessels:
   }
   return s;
 }
-
-// TEST ONLY: stands in for shoreside comms with unlimited range.
-struct TestOnlyNodeReportRelay {
-  std::vector<lcm::LCM*> others;
-  void on(const lcm::ReceiveBuffer* rb, const std::string&) {
-    for (auto* o : others) o->publish("NODE_REPORT", rb->data, rb->data_size);
-  }
-};
 
 struct Watch {
   std::map<std::string, geom::Vec2> pos;
@@ -99,23 +93,15 @@ int peak_at(const fhmsg::density_t& d, double speed) {
 Outcome run(bool density_on) {
   const mission::Mission m = mission::parse_mission(mission_text(density_on), "density_crossing.yaml");
   host::InProcessHost h;
+  h.add_community("shoreside");
+  const mission::VesselSpec shore = mission::shoreside_spec(m);
+  for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));
   for (const auto& v : m.vessels) {
     h.add_community(v.name);
-    for (const auto* info : vehicles::vessel_apps()) {
-      if (info->kind == "bridge") continue;  // no fleet link in this test; the relay stands in
-      h.add_app(v.name, info->make(m, v));
-    }
+    for (const auto* info : vehicles::vessel_apps()) h.add_app(v.name, info->make(m, v));
   }
-  std::vector<std::unique_ptr<TestOnlyNodeReportRelay>> relays;
   Watch w;
-  for (const auto& v : m.vessels) {
-    auto r = std::make_unique<TestOnlyNodeReportRelay>();
-    for (const auto& o : m.vessels)
-      if (o.name != v.name) r->others.push_back(&h.lcm(o.name));
-    h.lcm(v.name).subscribe("NODE_REPORT_LOCAL", &TestOnlyNodeReportRelay::on, r.get());
-    h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
-    relays.push_back(std::move(r));
-  }
+  for (const auto& v : m.vessels) h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
   h.lcm("nelson").subscribe("DENSITY", &Watch::on_density, &w);
   h.lcm("nelson").subscribe("HELM_STATE", &Watch::on_state, &w);
 
