@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "unit/support/expect_invalid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -420,12 +422,7 @@ class EncounterParamsValidate : public ::testing::TestWithParam<BadParamsCase> {
 
 TEST_P(EncounterParamsValidate, RejectsWithTheFieldName) {
   const auto& c = GetParam();
-  try {
-    validate(c.p);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << e.what();
-  }
+  testing_support::expect_invalid_naming([&] { validate(c.p); }, c.field);
   EXPECT_THROW(EncounterDetector{c.p}, std::invalid_argument);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "unit/support/expect_invalid.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -280,12 +282,7 @@ class WaypointEngineValidate : public ::testing::TestWithParam<BadParams> {};
 
 TEST_P(WaypointEngineValidate, NamesTheField) {
   const auto& c = GetParam();
-  try {
-    validate(c.p);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << e.what();
-  }
+  testing_support::expect_invalid_naming([&] { validate(c.p); }, c.field);
   EXPECT_THROW(WaypointEngine{c.p}, std::invalid_argument);
 }
 
