@@ -6,3 +6,6 @@ target_compile_definitions(bench_alpha PRIVATE FOREHAND_SOURCE_DIR="${PROJECT_SO
 
 add_executable(bench_density density_bench.cpp)
 target_link_libraries(bench_density PRIVATE forehand_apps benchmark::benchmark)
+
+add_executable(bench_helm helm_bench.cpp)
+target_link_libraries(bench_helm PRIVATE forehand_apps benchmark::benchmark)

@@ -102,7 +102,9 @@ vessels:
       for (size_t i = 0; i < contacts.size(); ++i) {
         fhmsg::node_report_t r{};
         r.utime = static_cast<int64_t>(k) * 500000;
-        r.name = "c" + std::to_string(i);
+        char name[24];  // not "c" + std::to_string(i): GCC 12's -Wrestrict misfires on that here
+        std::snprintf(name, sizeof name, "c%zu", i);
+        r.name = name;
         r.type = "kayak";
         r.x = contacts[i].pos.x();
         r.y = contacts[i].pos.y();

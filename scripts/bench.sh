@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh >/dev/null
 build/bin/bench_alpha --benchmark_min_time=1
 build/bin/bench_density
+build/bin/bench_helm
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 /usr/bin/env time -f "forehand run alpha (1500 s): peak RSS %M KiB, wall %e s" \
   build/bin/forehand run missions/alpha.yaml --out "$out/run" -q > /dev/null

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One binary for every unit and scenario test: one link instead of dozens on a 2-core machine.
-file(GLOB_RECURSE UNIT_TESTS CONFIGURE_DEPENDS unit/*_test.cpp scenarios/*_test.cpp)
+file(GLOB_RECURSE UNIT_TESTS CONFIGURE_DEPENDS unit/*_test.cpp scenarios/*_test.cpp scenarios/support/*.cpp)
 add_executable(unit_tests ${UNIT_TESTS})
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE forehand_tools forehand_apps forehand_runtime forehand_core GTest::gtest_main)

@@ -29,8 +29,18 @@ Grid from_speed(const Domain& d, const Line& speed_values) {
 Grid couple(const Domain& d, const Line& course_values, const Line& speed_values, double course_pct) {
   const Line c = normalized(course_values, 0, course_pct);
   const Line s = normalized(speed_values, 0, 100 - course_pct);
-  Grid sum = from_course(d, c) + from_speed(d, s);
-  return normalized(sum, 0, 100);
+  // normalized(from_course(c) + from_speed(s), 0, 100) in one pass: rounding is monotonic, so the
+  // grid's extremes are the rounded sums of the parts' extremes and every cell comes out the same.
+  const double mn = c.minCoeff() + s.minCoeff();
+  const double mx = c.maxCoeff() + s.maxCoeff();
+  Grid out(d.course.n, d.speed.n);
+  if (!(mx > mn)) {
+    for (int si = 0; si < d.speed.n; ++si) out.col(si) = c + s(si);
+    return out;
+  }
+  const double k = 100 / (mx - mn);
+  for (int si = 0; si < d.speed.n; ++si) out.col(si) = ((c + s(si)) - mn) * k;
+  return out;
 }
 
 Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
@@ -50,10 +60,12 @@ Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   if (!any) return best;
   best.ok = true;
   best.utility = -std::numeric_limits<double>::infinity();
-  for (int ci = 0; ci < d.course.n; ++ci) {
-    for (int si = 0; si < d.speed.n; ++si) {
+  // The last maximum in (course, speed) order wins ties. Scanned in memory order (speed outer),
+  // so a tie goes to the larger course index, then the larger speed index.
+  for (int si = 0; si < d.speed.n; ++si) {
+    for (int ci = 0; ci < d.course.n; ++ci) {
       const double u = total(ci, si);
-      if (u >= best.utility) {
+      if (u > best.utility || (u == best.utility && ci >= best.course_index)) {
         best.utility = u;
         best.course_index = ci;
         best.speed_index = si;

@@ -174,6 +174,20 @@ void YamlReader::operator()(const char* key, std::vector<geom::Vec2>& v, const c
   v = std::move(pts);
 }
 
+void YamlReader::operator()(const char* key, std::vector<double>& v, const char*, Limits lim) {
+  const YAML::Node n = get(key);
+  if (!n) return;
+  if (!n.IsSequence()) fail(n, key, "expected a list of numbers", "[a, b, ...] each " + lim.describe());
+  std::vector<double> out;
+  for (const auto& item : n) {
+    double x = 0;
+    if (!parse_double(item, x) || !std::isfinite(x)) fail(item, key, "'" + scalar_text(item) + "' is not a number", lim.describe());
+    if (!lim.contains(x)) fail(item, key, fmt(x) + " is out of range", lim.describe());
+    out.push_back(x);
+  }
+  v = std::move(out);
+}
+
 void YamlReader::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
@@ -228,12 +242,26 @@ void ExamplePrinter::operator()(const char* key, const std::string& v, const cha
   line(key, v.empty() ? "\"\"" : v, std::string(doc) + " (" + c.describe() + ")");
 }
 void ExamplePrinter::operator()(const char* key, const geom::Vec2& v, const char* doc) {
-  line(key, "[" + fmt(v.x()) + ", " + fmt(v.y()) + "]", doc);
+  std::string s = "[";  // built step by step: GCC 12's -Wrestrict misfires on "[" + fmt(...) here
+  s += fmt(v.x());
+  s += ", ";
+  s += fmt(v.y());
+  s += "]";
+  line(key, s, doc);
 }
 void ExamplePrinter::operator()(const char* key, const std::vector<geom::Vec2>& v, const char* doc) {
   std::string s = "[";
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", [" : "[") + fmt(v[i].x()) + ", " + fmt(v[i].y()) + "]";
   line(key, s + "]", doc);
+}
+
+void ExamplePrinter::operator()(const char* key, const std::vector<double>& v, const char* doc, Limits lim) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) s += ", ";
+    s += fmt(v[i]);
+  }
+  line(key, s + "]", std::string(doc) + " (each " + lim.describe() + ")");
 }
 
 }  // namespace forehand::mission

@@ -30,6 +30,8 @@ class YamlReader {
   void operator()(const char* key, geom::Vec2& v, const char* doc);
   /// Points as a YAML list of [x, y] pairs or a MOOS seglist string "x1,y1:x2,y2:...".
   void operator()(const char* key, std::vector<geom::Vec2>& v, const char* doc);
+  /// Numbers as a YAML list [a, b, ...], each within `lim`.
+  void operator()(const char* key, std::vector<double>& v, const char* doc, Limits lim = {});
 
   /// The node under `key` (marked as known); an undefined node when absent.
   YAML::Node child(const char* key);
@@ -77,6 +79,7 @@ class ExamplePrinter {
   void operator()(const char* key, const std::string& v, const char* doc, const Choices& choices);
   void operator()(const char* key, const geom::Vec2& v, const char* doc);
   void operator()(const char* key, const std::vector<geom::Vec2>& v, const char* doc);
+  void operator()(const char* key, const std::vector<double>& v, const char* doc, Limits lim = {});
 
  private:
   void line(const char* key, const std::string& value, const std::string& comment);

@@ -21,8 +21,7 @@
 
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
-#include "shoreside/shoreside_apps.hpp"
-#include "vehicles/vessel_apps.hpp"
+#include "tools/launcher/run_inprocess.hpp"
 
 namespace forehand {
 namespace {
@@ -93,13 +92,7 @@ int peak_at(const fhmsg::density_t& d, double speed) {
 Outcome run(bool density_on) {
   const mission::Mission m = mission::parse_mission(mission_text(density_on), "density_crossing.yaml");
   host::InProcessHost h;
-  h.add_community("shoreside");
-  const mission::VesselSpec shore = mission::shoreside_spec(m);
-  for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));
-  for (const auto& v : m.vessels) {
-    h.add_community(v.name);
-    for (const auto* info : vehicles::vessel_apps()) h.add_app(v.name, info->make(m, v));
-  }
+  tools::add_mission_apps(h, m);
   Watch w;
   for (const auto& v : m.vessels) h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
   h.lcm("nelson").subscribe("DENSITY", &Watch::on_density, &w);

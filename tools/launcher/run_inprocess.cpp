@@ -11,8 +11,7 @@
 
 namespace forehand::tools {
 
-nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt) {
-  host::InProcessHost h;
+void add_mission_apps(host::InProcessHost& h, const mission::Mission& m) {
   h.add_community("shoreside");
   const mission::VesselSpec shore = mission::shoreside_spec(m);
   for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));
@@ -20,6 +19,11 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
     h.add_community(v.name);
     for (const auto* info : vehicles::vessel_apps()) h.add_app(v.name, info->make(m, v));
   }
+}
+
+nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt) {
+  host::InProcessHost h;
+  add_mission_apps(h, m);
   h.record_logs(dir.logs());
   write_mission_as_run(dir, m);
   const auto wall0 = std::chrono::steady_clock::now();

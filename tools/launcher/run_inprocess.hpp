@@ -2,10 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
 
 namespace forehand::tools {
+
+/// Adds every community and app of the mission to `h`: the shoreside group, then each vessel's
+/// group in mission order (the order fixes the host's iteration order, hence determinism).
+void add_mission_apps(host::InProcessHost& h, const mission::Mission& m);
 
 struct InProcessOptions {
   bool progress = true;  // a progress line on stderr

@@ -6,6 +6,7 @@
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/visual_t.hpp>
 
+#include <cmath>
 #include <sstream>
 
 #include "clock/clock.hpp"
@@ -29,8 +30,15 @@ ivp::Domain make_domain(const DomainConfig& d, const mission::YamlReader& r, con
 
 struct ParsedHelm {
   HelmConfig config;
-  std::vector<std::unique_ptr<Behavior>> behaviors;
+  HelmBehaviors behaviors;
 };
+
+contacts::LedgerParams ledger_params(const ContactsConfig& c) {
+  contacts::LedgerParams p;
+  p.contact_max_age = c.contact_max_age;
+  p.decay = {c.decay_start, c.decay_end};
+  return p;
+}
 
 ParsedHelm read_helm(const mission::Mission& m, const mission::VesselSpec& v) {
   ParsedHelm out;
@@ -41,6 +49,12 @@ ParsedHelm read_helm(const mission::Mission& m, const mission::VesselSpec& v) {
   visit(r, out.config);
   mission::read_block(r.child("domain"), m.file, path + ".domain", out.config.domain);
   make_domain(out.config.domain, r, node["domain"]);
+  out.config.contacts = mission::read_checked_block(
+      r.child("contacts"), m.file, path + ".contacts", ContactsConfig{},
+      [](const ContactsConfig& c) {
+        if (c.decay_end < c.decay_start) throw std::invalid_argument("decay_end must be >= decay_start");
+      },
+      "decay_start <= decay_end");
   out.behaviors = make_behaviors(r.child("behaviors"), m, v, path + ".behaviors");
   r.finish();
   return out;
@@ -49,9 +63,12 @@ ParsedHelm read_helm(const mission::Mission& m, const mission::VesselSpec& v) {
 }  // namespace
 
 HelmApp::HelmApp(const mission::Mission& m, const mission::VesselSpec& vessel, HelmConfig config,
-                 std::vector<std::unique_ptr<Behavior>> behaviors)
+                 std::vector<std::unique_ptr<Behavior>> behaviors, std::vector<AvdColregsConfig> templates)
     : App(vessel.name), mission_id_(m.id), config_(config), behaviors_(std::move(behaviors)),
-      was_running_(behaviors_.size(), false), home_(vessel.start.x, vessel.start.y) {
+      was_running_(behaviors_.size(), false), templates_(std::move(templates)),
+      ledger_(ledger_params(config_.contacts)), home_(vessel.start.x, vessel.start.y) {
+  for (const auto& t : templates_) alerts_.push_back(t.alert());
+  ctx_.contacts = &ledger_;
   domain_.course = ivp::Axis::from_step("course", config_.domain.course_min, config_.domain.course_max, config_.domain.course_step);
   domain_.speed = ivp::Axis::from_step("speed", config_.domain.speed_min, config_.domain.speed_max, config_.domain.speed_step);
   ctx_.domain = &domain_;
@@ -67,6 +84,7 @@ void HelmApp::on_attach(app::Bus& bus) {
     nav_ok_ = true;
   });
   bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) { on_command(c); });
+  bus.subscribe<fhmsg::node_report_t>("NODE_REPORT", [this](const fhmsg::node_report_t& r) { on_node_report(r); });
   bus.subscribe<fhmsg::density_t>("DENSITY", [this](const fhmsg::density_t& d) {
     if (d.vessel == node()) density_ = d;
   });
@@ -107,6 +125,56 @@ void HelmApp::on_command(const fhmsg::command_t& c) {
   bus().publish("COMMAND_ACK", ack);
 }
 
+void HelmApp::on_node_report(const fhmsg::node_report_t& r) {
+  if (r.name == node() || r.name.empty()) return;
+  if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.heading) || !std::isfinite(r.speed)) return;
+  contacts::ContactReport c;
+  c.name = r.name;
+  c.group = r.group;
+  c.type = r.type;
+  c.t = static_cast<double>(r.utime) * 1e-6;
+  c.track = {{r.x, r.y}, r.heading, r.speed};
+  ledger_.update(c);
+}
+
+void HelmApp::track_contacts(double now) {
+  ledger_.drop_stale(now);
+  if (alerts_.empty()) return;
+  const cpa::Track own{ctx_.pos, ctx_.heading, ctx_.speed};
+  const auto t = alert_tracker_.update(alerts_, own, ledger_, now);
+  for (const auto& [contact, id] : t.on) {
+    for (const auto& tmpl : templates_) {
+      if (tmpl.common.name != id) continue;
+      const std::string name = tmpl.common.name + contact;
+      bool exists = false;
+      for (const auto& b : behaviors_) exists = exists || b->name() == name;
+      if (exists) continue;  // MOOS: a spawn request for an existing behavior is only an update
+      behaviors_.push_back(std::make_unique<AvdColregsBehavior>(tmpl, contact));
+      was_running_.push_back(false);
+      ++spawned_;
+    }
+  }
+}
+
+void HelmApp::retire_completed() {
+  for (size_t i = 0; i < behaviors_.size();) {
+    const auto* avd = dynamic_cast<const AvdColregsBehavior*>(behaviors_[i].get());
+    if (avd && avd->completed()) {
+      behaviors_.erase(behaviors_.begin() + static_cast<std::ptrdiff_t>(i));
+      was_running_.erase(was_running_.begin() + static_cast<std::ptrdiff_t>(i));
+      ++retired_;
+    } else {
+      ++i;
+    }
+  }
+}
+
+std::vector<std::string> HelmApp::behavior_names() const {
+  std::vector<std::string> out;
+  for (const auto& b : behaviors_) out.push_back(b->name());
+  return out;
+}
+
 std::string HelmApp::mode() const {
   if (!deployed_) return "INACTIVE";
   if (station_) return "ACTIVE:STATION-KEEPING";
@@ -127,6 +195,7 @@ void HelmApp::iterate(double now) {
   ctx_.density = density_ ? &*density_ : nullptr;
   if (density_) ctx_.density_age = now - static_cast<double>(density_->utime) * 1e-6;
   active_.clear();
+  if (nav_ok_) track_contacts(now);
   std::string reason = "clear";
   if (!drive_) {
     reason = "ManualOverride";
@@ -158,8 +227,8 @@ void HelmApp::iterate(double now) {
     auto grid = b.run(ctx_);
     if (!b.error().empty()) error = b.name() + ": " + b.error();
     if (b.just_completed() && !b.common().on_complete.empty()) completions.push_back(b.common().on_complete);
-    if (grid && b.common().pwt > 0) {
-      objectives.push_back({b.name(), b.common().pwt, std::move(*grid)});
+    if (grid && b.priority() > 0) {
+      objectives.push_back({b.name(), b.priority(), std::move(*grid)});
       active_.push_back(b.name());
     }
   }
@@ -178,6 +247,7 @@ void HelmApp::iterate(double now) {
     publish_desired(now, d.course, d.speed, false);
   }
   for (const auto& verb : completions) apply(verb);
+  retire_completed();
   publish_state(now);
   publish_visuals(now);
 }
@@ -248,6 +318,22 @@ void HelmApp::report(app::Report& out) const {
   for (const auto& a : active_) act += " " + a;
   out.lines.push_back(act);
   for (const auto& b : behaviors_) b->status(out.lines);
+  if (!templates_.empty() || !ledger_.reports().empty()) {
+    std::ostringstream cs;
+    cs.setf(std::ios::fixed);
+    cs.precision(1);
+    cs << "contacts: " << ledger_.reports().size() << " tracked, " << alert_tracker_.count() << " alerted, "
+       << spawned_ << " spawned, " << retired_ << " retired (contact_max_age " << config_.contacts.contact_max_age << " s)";
+    out.lines.push_back(cs.str());
+    for (const auto& [name, r] : ledger_.reports()) {
+      std::ostringstream row;
+      row.setf(std::ios::fixed);
+      row.precision(1);
+      row << "  " << name << " group=" << r.group << " range=" << (r.track.pos - ctx_.pos).norm()
+          << " heading=" << r.track.heading << " speed=" << r.track.speed << " age=" << ctx_.now - r.t;
+      out.lines.push_back(row.str());
+    }
+  }
   if (!nav_ok_) out.warnings.push_back("no NAV received yet");
   if (allstop_.rfind("BehaviorError", 0) == 0) out.warnings.push_back(allstop_);
 }
@@ -261,7 +347,9 @@ const app::AppInfo& HelmApp::info() {
        {"COMMAND", "fhmsg.command_t", "DEPLOY / RETURN / STATION / ALLSTOP for this vessel or all",
         "mission_id=alpha target=all verb=DEPLOY sequence=1"},
        {"DENSITY", "fhmsg.density_t", "predicted density per speed, for density_count behaviors",
-        "vessel=nelson speeds=[0.1..5] utility=[100,..,60]"}},
+        "vessel=nelson speeds=[0.1..5] utility=[100,..,60]"},
+       {"NODE_REPORT", "fhmsg.node_report_t", "other vessels relayed by shoreside comms: the contacts avd_colregs templates spawn for",
+        "name=abe group=contacts x=80 y=20 heading=180 speed=1.6"}},
       {{"DESIRED", "fhmsg.desired_t", "decision every iteration (allstop=true when not driving)", "heading=90 speed=2 allstop=false"},
        {"HELM_STATE", "fhmsg.helm_state_t", "state, mode, all-stop reason, active behaviors, waypoint totals",
         "state=DRIVE mode=ACTIVE:SURVEYING allstop=clear active=[waypt_survey]"},
@@ -273,12 +361,14 @@ const app::AppInfo& HelmApp::info() {
         mission::print_example(os, 6, HelmConfig{});
         os << "      domain:\n";
         mission::print_example(os, 8, DomainConfig{});
+        os << "      contacts:\n";
+        mission::print_example(os, 8, ContactsConfig{});
         os << "      behaviors:\n";
         print_behavior_examples(os, 8);
       },
       [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
         ParsedHelm h = read_helm(m, v);
-        return std::make_unique<HelmApp>(m, v, h.config, std::move(h.behaviors));
+        return std::make_unique<HelmApp>(m, v, h.config, std::move(h.behaviors.fixed), std::move(h.behaviors.templates));
       }};
   return i;
 }

@@ -7,6 +7,7 @@
 
 #include <fhmsg/command_t.hpp>
 #include <fhmsg/density_t.hpp>
+#include <fhmsg/node_report_t.hpp>
 
 #include <map>
 #include <memory>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "app/app.hpp"
+#include "contacts/contact_ledger.hpp"
+#include "vehicles/helm/behaviors/avd_colregs.hpp"
 #include "vehicles/helm/behaviors/behavior.hpp"
 #include "vehicles/helm/helm_config.hpp"
 
@@ -22,7 +25,7 @@ namespace forehand::vehicles {
 class HelmApp : public app::App {
  public:
   HelmApp(const mission::Mission& m, const mission::VesselSpec& vessel, HelmConfig config,
-          std::vector<std::unique_ptr<Behavior>> behaviors);
+          std::vector<std::unique_ptr<Behavior>> behaviors, std::vector<AvdColregsConfig> templates = {});
   static const app::AppInfo& info();
 
   void iterate(double now) override;
@@ -34,12 +37,18 @@ class HelmApp : public app::App {
   bool apply(const std::string& verb);
   std::string mode() const;
   bool driving() const { return drive_; }
+  const contacts::ContactLedger& contacts() const { return ledger_; }
+  /// Names of the behaviors that exist now, fixed and spawned, in iteration order.
+  std::vector<std::string> behavior_names() const;
 
  protected:
   void on_attach(app::Bus& bus) override;
 
  private:
   void on_command(const fhmsg::command_t& c);
+  void on_node_report(const fhmsg::node_report_t& r);
+  void track_contacts(double now);
+  void retire_completed();
   void publish_desired(double now, double heading, double speed, bool allstop);
   void publish_state(double now);
   void publish_visuals(double now);
@@ -50,6 +59,11 @@ class HelmApp : public app::App {
   ivp::Domain domain_;
   std::vector<std::unique_ptr<Behavior>> behaviors_;
   std::vector<bool> was_running_;
+  std::vector<AvdColregsConfig> templates_;
+  std::vector<contacts::AlertSpec> alerts_;  // one per template, same order
+  contacts::ContactLedger ledger_;
+  contacts::AlertTracker alert_tracker_;
+  int64_t spawned_ = 0, retired_ = 0;
   geom::Vec2 home_;
 
   bool drive_ = false;        // DRIVE vs PARK

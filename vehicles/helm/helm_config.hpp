@@ -22,12 +22,30 @@ void visit(V& v, DomainConfig& d) {
   v("speed_step", d.speed_step, "speed step, m/s", Limits{0, 10, true, false});
 }
 
+/// helm.contacts: how the helm tracks other vessels (pContactMgrV20's ledger, spec 7).
+struct ContactsConfig {
+  double contact_max_age = 60;  // s
+  double decay_start = 15;      // s: dead reckoning at full reported speed up to here
+  double decay_end = 30;        // s: ... then slowing linearly to a stop here
+};
+
+template <class V>
+void visit(V& v, ContactsConfig& c) {
+  using mission::Limits;
+  v("contact_max_age", c.contact_max_age, "a contact not heard from for this long is dropped, seconds", Limits::above(0));
+  v("decay_start", c.decay_start, "dead reckoning at the reported speed for this long after a report, seconds",
+    Limits::at_least(0));
+  v("decay_end", c.decay_end, "... then slowing linearly to a stop at this age, seconds (>= decay_start)",
+    Limits::at_least(0));
+}
+
 /// helm: block apart from its behaviors list.
 struct HelmConfig {
   double rate = 4;              // Hz
   bool start_deployed = false;  // true: DEPLOY at start (MOOS: a DEPLOY button press at t=0)
   double startup_delay = 1;     // s: no decision in the first second (pHelmIvP)
   DomainConfig domain;
+  ContactsConfig contacts;
 };
 
 template <class V>

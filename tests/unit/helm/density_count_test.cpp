@@ -157,7 +157,7 @@ TEST(DensityCountBehavior, FactoryValidatesThePolygon) {
     const mission::Mission m = mission::parse_mission(head + poly + "}\n", "x.yaml");
     return make_behaviors(m.vessels[0].helm["behaviors"], m, m.vessels[0], "vessels[0].helm.behaviors");
   };
-  EXPECT_EQ(build("\"60,90:110,90:110,-270:60,-270\"").size(), 1u);
+  EXPECT_EQ(build("\"60,90:110,90:110,-270:60,-270\"").fixed.size(), 1u);
   try {
     build("[[0, 0], [10, 0], [5, 2], [10, 10], [0, 10]]");
     FAIL() << "a reflex polygon was accepted";

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "contacts/contact_ledger.hpp"
 #include "geom/angles.hpp"
 #include "ivp/objective.hpp"
 #include "mission/fields.hpp"
@@ -26,6 +27,8 @@ struct HelmContext {
   /// The latest DENSITY for this vessel (nullptr before the first) and its age, mission seconds.
   const fhmsg::density_t* density = nullptr;
   double density_age = std::numeric_limits<double>::infinity();
+  /// Other vessels as the helm tracks them (relayed NODE_REPORTs); nullptr when not tracked.
+  const contacts::ContactLedger* contacts = nullptr;
 };
 
 /// A shape for viewers (published on VISUAL).
@@ -49,7 +52,7 @@ struct BehaviorCommon {
 template <class V>
 void visit(V& v, BehaviorCommon& c) {
   using mission::Limits;
-  v("type", c.type, "behavior type", mission::Choices{{"waypoint", "return", "station_keep", "density_count"}});
+  v("type", c.type, "behavior type", mission::Choices{{"waypoint", "return", "station_keep", "density_count", "avd_colregs"}});
   v("name", c.name, "behavior name (unique within the helm)");
   v("pwt", c.pwt, "priority weight", Limits::at_least(0));
   v("mode", c.mode, "helm mode the behavior runs in (SURVEYING, RETURNING, STATION-KEEPING, or any ':' field)");
@@ -69,6 +72,9 @@ class Behavior {
   /// True once, in the iteration where the behavior completed.
   virtual bool just_completed() { return false; }
   virtual void status(std::vector<std::string>& lines) const = 0;
+  /// Priority weight of this iteration's objective: pwt, or less for a behavior whose relevance
+  /// varies (AvdColregs: relevance x pwt).
+  virtual double priority() const { return common_.pwt; }
   /// Shapes to show; the helm publishes those that changed.
   virtual std::vector<Visual> visuals() const { return {}; }
   virtual int waypoints_reached() const { return 0; }

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "vehicles/helm/behaviors/avd_colregs.hpp"
 #include "vehicles/helm/behaviors/density_count.hpp"
 #include "vehicles/helm/behaviors/station_keep.hpp"
 #include "vehicles/helm/behaviors/waypoint.hpp"
@@ -27,8 +28,9 @@ Config read(const YAML::Node& node, const std::string& file, const std::string& 
   return c;
 }
 
+// One entry: a behavior, or (avd_colregs) a template added to `templates` with nullptr returned.
 std::unique_ptr<Behavior> make_one(const YAML::Node& node, const mission::Mission& m, const mission::VesselSpec& v,
-                                   const std::string& path) {
+                                   const std::string& path, std::vector<AvdColregsConfig>& templates) {
   mission::YamlReader probe(node, m.file, path);
   if (!node.IsMap()) probe.fail(node, "", "expected a behavior mapping", "type, name, mode, ...");
   const YAML::Node type = node["type"];
@@ -53,19 +55,26 @@ std::unique_ptr<Behavior> make_one(const YAML::Node& node, const mission::Missio
     if (kind == "density_count") {
       return std::make_unique<DensityCountBehavior>(read(node, m.file, path, DensityCountConfig{}));
     }
+    if (kind == "avd_colregs") {
+      AvdColregsConfig c;
+      c = read(node, m.file, path, c);
+      c.finish();
+      templates.push_back(c);
+      return nullptr;
+    }
   } catch (const std::invalid_argument& e) {
     // A parameter combination the behavior rejects (e.g. repeat: -1): name it like a key error.
     probe.fail(node, "", e.what(), "see forehand-helm --example");
   }
   probe.fail(type, "type", kind.empty() ? "missing behavior type" : "unknown behavior type '" + kind + "'",
-             "waypoint | return | station_keep | density_count");
+             "waypoint | return | station_keep | density_count | avd_colregs");
 }
 
 }  // namespace
 
-std::vector<std::unique_ptr<Behavior>> make_behaviors(const YAML::Node& list, const mission::Mission& m,
-                                                      const mission::VesselSpec& v, const std::string& path) {
-  std::vector<std::unique_ptr<Behavior>> out;
+HelmBehaviors make_behaviors(const YAML::Node& list, const mission::Mission& m, const mission::VesselSpec& v,
+                             const std::string& path) {
+  HelmBehaviors out;
   if (!list) return out;
   if (!list.IsSequence()) {
     mission::YamlReader(YAML::Node(YAML::NodeType::Map), m.file, path).fail(list, "", "expected a list of behaviors", "- type: waypoint ...");
@@ -73,22 +82,23 @@ std::vector<std::unique_ptr<Behavior>> make_behaviors(const YAML::Node& list, co
   std::set<std::string> names;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string p = path + "[" + std::to_string(i) + "]";
-    auto b = make_one(list[i], m, v, p);
-    if (b->name().empty()) {
+    auto b = make_one(list[i], m, v, p, out.templates);
+    const std::string name = b ? b->name() : out.templates.back().common.name;
+    if (name.empty()) {
       mission::YamlReader(list[i], m.file, p).fail(list[i], "name", "a behavior needs a name", "a unique name");
     }
-    if (!names.insert(b->name()).second) {
-      mission::YamlReader(list[i], m.file, p).fail(list[i]["name"], "name", "duplicate behavior name '" + b->name() + "'",
+    if (!names.insert(name).second) {
+      mission::YamlReader(list[i], m.file, p).fail(list[i]["name"], "name", "duplicate behavior name '" + name + "'",
                                                    "a name no other behavior of this helm uses");
     }
-    out.push_back(std::move(b));
+    if (b) out.fixed.push_back(std::move(b));
   }
   return out;
 }
 
 void print_behavior_examples(std::ostream& os, int indent) {
   const std::string pad(static_cast<size_t>(indent), ' ');
-  os << pad << "- # type: waypoint | return | station_keep | density_count\n";
+  os << pad << "- # type: waypoint | return | station_keep | density_count | avd_colregs\n";
   WaypointConfig w;
   w.common.type = "waypoint";
   w.common.name = "waypt_survey";
@@ -122,6 +132,18 @@ void print_behavior_examples(std::ostream& os, int indent) {
   dc.transition_distance = 70;
   dc.transition_period = 120;
   mission::print_example(os, indent + 2, dc);
+  os << pad << "- # COLREGS avoidance: a template, spawned as avdcol_<contact> for each alerted contact\n";
+  AvdColregsConfig av;
+  av.common.type = "avd_colregs";
+  av.common.name = "avdcol_";
+  av.common.pwt = 300;
+  av.common.mode = "SURVEYING";
+  av.params.completed_dist = 70;
+  av.params.max_util_cpa_dist = 30;
+  av.params.min_util_cpa_dist = 10;
+  av.params.pwt_inner_dist = 20;
+  av.params.pwt_outer_dist = 60;
+  mission::print_example(os, indent + 2, av);
 }
 
 }  // namespace forehand::vehicles

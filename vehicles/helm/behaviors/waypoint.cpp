@@ -27,6 +27,10 @@ waypoint::WaypointParams resolve(WaypointConfig& c, const geom::Vec2& home) {
     p.repeat = n;
   }
   waypoint::validate(p);
+  if (!c.leg_speeds.empty() && c.leg_speeds.size() != p.points.size()) {
+    throw std::invalid_argument("leg_speeds: " + std::to_string(c.leg_speeds.size()) + " speeds for " +
+                                std::to_string(p.points.size()) + " points (give one per point, or none)");
+  }
   return p;
 }
 }  // namespace
@@ -45,7 +49,7 @@ std::optional<ivp::Grid> WaypointBehavior::run(const HelmContext& ctx) {
     return std::nullopt;  // MOOS: a completed waypoint behavior returns no function
   }
   last_track_ = engine_.track_point(ctx.pos);
-  const double speed = std::min(engine_.params().speed, ctx.domain->speed.high);
+  const double speed = std::min(leg_speed(), ctx.domain->speed.high);
   return waypoint::waypoint_objective(*ctx.domain, ctx.pos, ctx.heading, last_track_, speed);
 }
 
@@ -70,6 +74,11 @@ std::vector<Visual> WaypointBehavior::visuals() const {
   out.push_back({"route", "seglist", running_, engine_.params().points});
   out.push_back({"next_point", "point", running_, {engine_.next_point()}});
   return out;
+}
+
+double WaypointBehavior::leg_speed() const {
+  if (config_.leg_speeds.empty()) return engine_.params().speed;
+  return config_.leg_speeds[static_cast<size_t>(engine_.index())];
 }
 
 int WaypointBehavior::waypoints_reached() const { return reached_total_; }

@@ -11,6 +11,7 @@ struct WaypointConfig {
   BehaviorCommon common;
   waypoint::WaypointParams params;
   std::string repeat = "0";  // N >= 0 (N+1 traversals) or "forever"
+  std::vector<double> leg_speeds;  // m/s while seeking point i; empty = `speed` on every leg
   bool go_home = false;      // return type: the single point defaults to the vessel's start position
   geom::Vec2 point{0, 0};
   bool has_point = false;
@@ -28,6 +29,10 @@ void visit(V& v, WaypointConfig& c) {
     v("repeat", c.repeat, "extra traversals: N >= 0 or forever");
   }
   v("speed", p.speed, "transit speed, m/s (clipped to the domain maximum)", Limits::at_least(0));
+  if (!c.go_home) {
+    v("leg_speeds", c.leg_speeds, "speed while heading for each point, one per point, m/s (empty: speed on every leg)",
+      Limits::at_least(0));
+  }
   v("capture_radius", p.capture_radius, "a point is reached inside this range, metres", Limits::above(0));
   v("slip_radius", p.slip_radius, "reached when the range starts to grow inside this range, metres", Limits::at_least(0));
   v("capture_line", p.capture_line, "also reached on crossing the line through the point normal to the leg");
@@ -46,6 +51,8 @@ class WaypointBehavior : public Behavior {
   void status(std::vector<std::string>& lines) const override;
   std::vector<Visual> visuals() const override;
   int waypoints_reached() const override;
+  /// The speed for the point being sought: leg_speeds[index] or speed.
+  double leg_speed() const;
   int laps() const override;
 
  private:

@@ -1,0 +1,99 @@
+#include "scenarios/support/encounter_run.hpp"
+
+#include <fhmsg/helm_state_t.hpp>
+#include <fhmsg/nav_t.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "host/inprocess_host.hpp"
+#include "mission/mission.hpp"
+#include "tools/launcher/run_inprocess.hpp"
+
+namespace forehand::scenario {
+
+namespace {
+
+struct Watch {
+  std::map<std::string, fhmsg::nav_t> nav;
+  std::vector<std::string> spawned;
+  std::vector<std::string> allstops;
+  void on_nav(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* n) { nav[n->name] = *n; }
+  void on_state(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::helm_state_t* s) {
+    for (const auto& a : s->active)
+      if (a.rfind("avdcol_", 0) == 0 && std::find(spawned.begin(), spawned.end(), a) == spawned.end())
+        spawned.push_back(a);
+    const bool starting = s->allstop == "Starting" || s->allstop == "NoNav";
+    if (s->allstop != "clear" && !starting && std::find(allstops.begin(), allstops.end(), s->allstop) == allstops.end())
+      allstops.push_back(s->allstop);
+  }
+};
+
+}  // namespace
+
+std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const AvoidParams& p) {
+  std::ostringstream s;
+  s << "name: encounter\nshoreside:\n  comms: {comms_range: 1000, critical_range: 30, stale_time: 5}\n"
+    << "  collisions: {encounter_range: 70, near_miss_range: 15, collision_range: 5}\nvessels:\n";
+  int port = 7801;
+  for (const auto& v : vessels) {
+    s << "  - name: " << v.name << "\n    port: " << port++ << "\n    group: " << v.name << "\n"
+      << "    start: {x: " << v.start.x() << ", y: " << v.start.y() << ", heading: " << v.heading << "}\n"
+      << "    helm:\n      start_deployed: true\n      startup_delay: 0\n      behaviors:\n"
+      << "        - {type: waypoint, name: transit, mode: SURVEYING, points: [[" << v.goal.x() << ", " << v.goal.y()
+      << "]], speed: " << v.speed << ", capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}\n";
+    if (v.avoids) {
+      s << "        - {type: avd_colregs, name: avdcol_, mode: SURVEYING, pwt: " << p.pwt
+        << ", completed_dist: " << p.completed_dist << ", max_util_cpa_dist: " << p.max_util_cpa_dist
+        << ", min_util_cpa_dist: " << p.min_util_cpa_dist << ", pwt_inner_dist: " << p.pwt_inner_dist
+        << ", pwt_outer_dist: " << p.pwt_outer_dist << "}\n";
+    }
+  }
+  return s.str();
+}
+
+EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, double duration, const AvoidParams& p,
+                              bool stop_when_clear) {
+  const mission::Mission m = mission::parse_mission(encounter_mission(vessels, p), "encounter.yaml");
+  host::InProcessHost h;
+  tools::add_mission_apps(h, m);
+  Watch w;
+  for (const auto& v : m.vessels) {
+    h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
+    h.lcm(v.name).subscribe("HELM_STATE", &Watch::on_state, &w);
+  }
+  EncounterResult out;
+  out.tracks.resize(vessels.size());
+  out.cpa = std::numeric_limits<double>::infinity();
+  for (int step = 1; step <= static_cast<int>(duration * 4); ++step) {
+    const double t = step * 0.25;
+    h.run(t);
+    bool all = true;
+    for (size_t i = 0; i < vessels.size(); ++i) {
+      auto it = w.nav.find(vessels[i].name);
+      if (it == w.nav.end()) {
+        all = false;
+        continue;
+      }
+      out.tracks[i].push_back({t, {it->second.x, it->second.y}, it->second.heading, it->second.speed});
+    }
+    if (all && vessels.size() >= 2) {
+      const double r = (out.tracks[0].back().pos - out.tracks[1].back().pos).norm();
+      if (r < out.cpa) {
+        out.cpa = r;
+        out.cpa_time = t;
+      }
+      if (stop_when_clear && t > out.cpa_time + 5 && r > 1.1 * p.completed_dist + 10) break;
+    }
+  }
+  h.finish();
+  out.spawned = w.spawned;
+  out.allstops = w.allstops;
+  return out;
+}
+
+}  // namespace forehand::scenario
