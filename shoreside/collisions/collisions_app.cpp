@@ -12,7 +12,9 @@
 namespace forehand::shoreside {
 
 namespace {
+// Idempotent (the list is rebuilt from the string), so a resolved config can be resolved again.
 CollisionsConfig resolve(CollisionsConfig c) {
+  c.params.ignore_groups.clear();
   std::stringstream ss(c.ignore_groups);
   std::string g;
   while (std::getline(ss, g, ','))
@@ -21,6 +23,13 @@ CollisionsConfig resolve(CollisionsConfig c) {
   return c;
 }
 }  // namespace
+
+CollisionsConfig collisions_config(const mission::Mission& m) {
+  const YAML::Node block = mission::shoreside_block(m, "collisions");
+  return resolve(mission::read_checked_block(block, m.file, "shoreside.collisions", CollisionsConfig{},
+                                             [](const CollisionsConfig& c) { resolve(c); },
+                                             "0 <= collision_range <= near_miss_range <= encounter_range"));
+}
 
 CollisionsApp::CollisionsApp(CollisionsConfig config) : App("shoreside"), config_(resolve(config)), detector_(config_.params) {}
 
@@ -78,10 +87,7 @@ const app::AppInfo& CollisionsApp::info() {
         mission::print_example(os, 4, CollisionsConfig{});
       },
       [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
-        const YAML::Node block = mission::shoreside_block(m, "collisions");
-        return std::make_unique<CollisionsApp>(mission::read_checked_block(
-            block, m.file, "shoreside.collisions", CollisionsConfig{}, [](const CollisionsConfig& c) { resolve(c); },
-            "0 <= collision_range <= near_miss_range <= encounter_range"));
+        return std::make_unique<CollisionsApp>(collisions_config(m));
       },
       true};
   return i;

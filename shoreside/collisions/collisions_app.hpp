@@ -26,12 +26,19 @@ void visit(V& v, CollisionsConfig& c) {
   v("ignore_groups", c.ignore_groups, "comma-separated groups; pairs with both groups listed are not checked");
 }
 
+/// shoreside.collisions of `m`, checked (mission::ConfigError naming the key), with ignore_groups
+/// split into params.ignore_groups: what the app runs with. `forehand encounters` recomputes a
+/// run's events with it, so both use the same groups and hysteresis.
+CollisionsConfig collisions_config(const mission::Mission& m);
+
 class CollisionsApp : public app::App {
  public:
   explicit CollisionsApp(CollisionsConfig config);
   static const app::AppInfo& info();
 
   void iterate(double now) override;
+  /// Publishes the events found since the last iteration, so none is lost at the end of a run.
+  void finish(double now) override { iterate(now); }
   double rate_hz() const override { return config_.rate; }
   std::string kind() const override { return "collisions"; }
   void report(app::Report& out) const override;

@@ -9,10 +9,13 @@ void add_run(CLI::App& app, int& exit_code);
 void add_launch(CLI::App& app, int& exit_code);
 void add_vessel_commands(CLI::App& app, int& exit_code);
 void add_status(CLI::App& app, int& exit_code);
+void add_encounters(CLI::App& app, int& exit_code);
 
 /// Exit codes shared by every subcommand.
 inline constexpr int kOk = 0;
 inline constexpr int kFailed = 1;
 inline constexpr int kUsage = 2;
+/// `forehand encounters` keeps alogcd's codes (2 = collisions), so its usage errors are 1.
+inline constexpr int kEncountersUnreadable = 1;
 
 }  // namespace forehand::cli

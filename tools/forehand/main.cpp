@@ -1,4 +1,5 @@
-// forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop.
+// forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop,
+// status, encounters.
 #include <iostream>
 
 #include "host/allocator.hpp"
@@ -14,17 +15,21 @@ int main(int argc, char** argv) {
       "  forehand launch missions/alpha.yaml --warp 10          # real processes over LCM udpm\n"
       "  forehand deploy --vessel all missions/alpha.yaml       # command a launched mission\n"
       "  forehand status missions/fleet/five.yaml --watch       # every vessel and app of a launched mission\n"
+      "  forehand encounters runs/alpha1                        # encounter report of a run (like alogcd)\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
   int exit_code = forehand::cli::kOk;
   forehand::cli::add_run(app, exit_code);
   forehand::cli::add_launch(app, exit_code);
   forehand::cli::add_vessel_commands(app, exit_code);
   forehand::cli::add_status(app, exit_code);
+  forehand::cli::add_encounters(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : forehand::cli::kUsage;
+    if (rc == 0) return 0;
+    // encounters' exit 2 means collisions (alogcd), so its usage errors must not look like that.
+    return app.get_subcommand("encounters")->parsed() ? forehand::cli::kEncountersUnreadable : forehand::cli::kUsage;
   }
   return exit_code;
 }

@@ -1,7 +1,6 @@
 #include "tools/summary/summary.hpp"
 
 #include <fhmsg/appcast_t.hpp>
-#include <fhmsg/encounter_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/node_report_t.hpp>
@@ -11,6 +10,10 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+
+#include "tools/encounters/encounter_events.hpp"
+#include "tools/encounters/encounter_report.hpp"
+#include "tools/logs/log_reader.hpp"
 
 namespace forehand::tools {
 
@@ -34,109 +37,65 @@ struct VesselTally {
   double max_heard_range = -1;
 };
 
-template <class T>
-bool decode(const lcm::LogEvent* ev, T& out) {
-  return out.decode(ev->data, 0, ev->datalen) == ev->datalen;
-}
-
-void tally_log(const std::filesystem::path& path, const std::string& vessel, VesselTally& t, nlohmann::json& warnings) {
-  if (!std::filesystem::exists(path)) {
-    warnings.push_back(path.string() + ": missing");
-    return;
-  }
-  lcm::LogFile log(path.string(), "r");
-  if (!log.good()) {
-    warnings.push_back(path.string() + ": cannot be read");
-    return;
-  }
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    ++t.events;
-    if (ev->channel == "NAV") {
-      fhmsg::nav_t n;
-      if (!decode(ev, n) || n.name != vessel) continue;
-      if (t.have_nav) t.distance += std::hypot(n.x - t.last_x, n.y - t.last_y);
-      t.last_x = n.x;
-      t.last_y = n.y;
-      t.have_nav = true;
-      t.speed_sum += n.speed;
-      ++t.nav_count;
-      t.final = n;
-    } else if (ev->channel == "NODE_REPORT") {
-      fhmsg::node_report_t r;
-      if (!decode(ev, r) || r.name == vessel) continue;
-      ++t.heard[r.name];
-      if (t.have_nav) t.max_heard_range = std::max(t.max_heard_range, std::hypot(r.x - t.last_x, r.y - t.last_y));
-    } else if (ev->channel == "HELM_STATE") {
-      fhmsg::helm_state_t h;
-      if (!decode(ev, h)) continue;
-      t.helm = h;
-      t.have_helm = true;
-      const std::string mode = h.state == "DRIVE" ? h.mode : h.state;
-      if (mode != t.last_mode) {
-        t.modes.push_back({std::round(static_cast<double>(h.utime) / 1e4) / 100.0, mode});
-        t.last_mode = mode;
-      }
-    }
-  }
-}
-
 // How well each app kept its configured rate, from its APPCASTs (the first 5 s are start-up).
 struct RateTally {
   double rate = 0, min_ratio = 1e9, sum_ratio = 0;
   int64_t n = 0;
 };
 
-void tally_rates(const std::filesystem::path& path, std::map<std::string, RateTally>& rates) {
-  if (!std::filesystem::exists(path)) return;
-  lcm::LogFile log(path.string(), "r");
-  if (!log.good()) return;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel != "APPCAST") continue;
-    fhmsg::appcast_t a;
-    if (!decode(ev, a) || a.utime < 5'000'000 || !(a.rate_hz > 0)) continue;
-    RateTally& r = rates[a.node + "/" + a.app];
-    r.rate = a.rate_hz;
-    const double ratio = a.measured_hz / a.rate_hz;
-    r.min_ratio = std::min(r.min_ratio, ratio);
-    r.sum_ratio += ratio;
-    ++r.n;
+void tally_rate(const lcm::LogEvent& ev, std::map<std::string, RateTally>& rates) {
+  if (ev.channel != "APPCAST") return;
+  fhmsg::appcast_t a;
+  if (!decode_event(ev, a) || a.utime < 5'000'000 || !(a.rate_hz > 0)) return;
+  RateTally& r = rates[a.node + "/" + a.app];
+  r.rate = a.rate_hz;
+  const double ratio = a.measured_hz / a.rate_hz;
+  r.min_ratio = std::min(r.min_ratio, ratio);
+  r.sum_ratio += ratio;
+  ++r.n;
+}
+
+void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTally& t) {
+  if (ev.channel == "NAV") {
+    fhmsg::nav_t n;
+    if (!decode_event(ev, n) || n.name != vessel) return;
+    if (t.have_nav) t.distance += std::hypot(n.x - t.last_x, n.y - t.last_y);
+    t.last_x = n.x;
+    t.last_y = n.y;
+    t.have_nav = true;
+    t.speed_sum += n.speed;
+    ++t.nav_count;
+    t.final = n;
+  } else if (ev.channel == "NODE_REPORT") {
+    fhmsg::node_report_t r;
+    if (!decode_event(ev, r) || r.name == vessel) return;
+    ++t.heard[r.name];
+    if (t.have_nav) t.max_heard_range = std::max(t.max_heard_range, std::hypot(r.x - t.last_x, r.y - t.last_y));
+  } else if (ev.channel == "HELM_STATE") {
+    fhmsg::helm_state_t h;
+    if (!decode_event(ev, h)) return;
+    t.helm = h;
+    t.have_helm = true;
+    const std::string mode = h.state == "DRIVE" ? h.mode : h.state;
+    if (mode != t.last_mode) {
+      t.modes.push_back({std::round(static_cast<double>(h.utime) / 1e4) / 100.0, mode});
+      t.last_mode = mode;
+    }
   }
 }
 
-// The shoreside's ENCOUNTER events, tallied the way alogcd reports them.
-nlohmann::json tally_encounters(const std::filesystem::path& path) {
-  nlohmann::json out = {{"encounters", 0}, {"near_misses", 0}, {"collisions", 0}, {"events", nlohmann::json::array()}};
-  if (!std::filesystem::exists(path)) return out;
-  lcm::LogFile log(path.string(), "r");
-  if (!log.good()) return out;
-  double enc_sum = 0, near_sum = 0, coll_sum = 0, worst = -1;
-  int enc = 0, near = 0, coll = 0;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel != "ENCOUNTER") continue;
-    fhmsg::encounter_t e;
-    if (!decode(ev, e)) continue;
-    ++enc;
-    enc_sum += e.cpa;
-    if (e.event_class != "encounter") {
-      ++near;
-      near_sum += e.cpa;
-    }
-    if (e.event_class == "collision") {
-      ++coll;
-      coll_sum += e.cpa;
-      worst = worst < 0 ? e.cpa : std::min(worst, e.cpa);
-    }
-    out["events"].push_back({{"t", static_cast<double>(e.utime) * 1e-6}, {"a", e.a}, {"b", e.b}, {"cpa_m", e.cpa},
-                             {"class", e.event_class}, {"x", e.x}, {"y", e.y}});
+// Reads one log once, handing every intact event to `each`. A missing log is reported only when
+// `missing_is_warning`; a damaged one always, with where the damage starts.
+template <class F>
+int64_t read_log(const std::filesystem::path& path, bool missing_is_warning, nlohmann::json& warnings, F&& each) {
+  LogReader log(path);
+  if (!log.is_open()) {
+    if (missing_is_warning || std::filesystem::exists(path)) warnings.push_back(path.string() + ": " + log.open_error());
+    return 0;
   }
-  out["encounters"] = enc;
-  out["encounter_avg_m"] = enc ? enc_sum / enc : 0.0;
-  out["near_misses"] = near;
-  out["near_miss_avg_m"] = near ? near_sum / near : 0.0;
-  out["collisions"] = coll;
-  out["collision_avg_m"] = coll ? coll_sum / coll : 0.0;
-  out["collision_worst_m"] = worst;
-  return out;
+  while (const lcm::LogEvent* ev = log.next()) each(*ev);
+  if (log.damage()) warnings.push_back(log.damage_warning());
+  return log.events();
 }
 
 }  // namespace
@@ -151,9 +110,22 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
   s["warp"] = host == "process" ? m.warp : 0.0;
   nlohmann::json warnings = nlohmann::json::array();
   nlohmann::json vessels = nlohmann::json::object();
+  // A vessel's apps' APPCASTs are in its own log (and, bridged, in the shoreside's): each app is
+  // counted from its own community's log.
+  std::map<std::string, RateTally> rates;
+  encounters::LoggedEvents logged;
+  read_log(dir.log_of("shoreside"), false, warnings, [&](const lcm::LogEvent& ev) {
+    tally_rate(ev, rates);
+    logged.add(ev);
+  });
   for (const auto& v : m.vessels) {
     VesselTally t;
-    tally_log(dir.log_of(v.name), v.name, t, warnings);
+    std::map<std::string, RateTally> own;
+    t.events = read_log(dir.log_of(v.name), true, warnings, [&](const lcm::LogEvent& ev) {
+      tally_vessel(ev, v.name, t);
+      tally_rate(ev, own);
+    });
+    for (auto& [k, r] : own) rates[k] = r;
     nlohmann::json j;
     j["distance_m"] = t.distance;
     j["waypoints_captured"] = t.have_helm ? t.helm.waypoints_captured : 0;
@@ -171,16 +143,7 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
   }
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
-  s["encounters"] = tally_encounters(dir.log_of("shoreside"));
-  // A vessel's apps' APPCASTs are in its own log (and, bridged, in the shoreside's): read each
-  // community's own log so every app is counted once.
-  std::map<std::string, RateTally> rates;
-  tally_rates(dir.log_of("shoreside"), rates);
-  for (const auto& v : m.vessels) {
-    std::map<std::string, RateTally> own;
-    tally_rates(dir.log_of(v.name), own);
-    for (auto& [k, r] : own) rates[k] = r;
-  }
+  s["encounters"] = encounters::figures_json(logged.events());
   nlohmann::json app_rates = nlohmann::json::object();
   double worst = 1e9;
   for (const auto& [k, r] : rates) {

@@ -1,0 +1,194 @@
+// LogReader on real LCM log files written here with lcm::LogFile: intact, cut short at every
+// kind of place, overwritten with garbage, empty, missing.
+#include "tools/logs/log_reader.hpp"
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace forehand::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  return fs::path(::testing::TempDir()) / ("forehand_log_reader_" + std::to_string(::getpid()) + "_" + name);
+}
+
+// Writes `n` events, event k on channel "CH<k % 3>" with k + 5 bytes of data, timestamp 1000 k;
+// returns each event's start offset and, last, the file size.
+std::vector<int64_t> write_log(const fs::path& p, int n) {
+  std::vector<int64_t> offsets;
+  {
+    lcm::LogFile log(p.string(), "w");
+    EXPECT_TRUE(log.good());
+    for (int k = 0; k < n; ++k) {
+      std::vector<uint8_t> data(static_cast<size_t>(k + 5), static_cast<uint8_t>(k));
+      lcm::LogEvent ev;
+      ev.timestamp = 1000 * k;
+      ev.channel = "CH" + std::to_string(k % 3);
+      ev.datalen = static_cast<int32_t>(data.size());
+      ev.data = data.data();
+      offsets.push_back(ftello(log.getFilePtr()));
+      EXPECT_EQ(log.writeEvent(&ev), 0);
+    }
+  }
+  offsets.push_back(static_cast<int64_t>(fs::file_size(p)));
+  return offsets;
+}
+
+void cut(const fs::path& p, int64_t size) { fs::resize_file(p, static_cast<uintmax_t>(size)); }
+
+void overwrite(const fs::path& p, int64_t at, const std::string& bytes) {
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(at);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+int64_t read_all(LogReader& r) {
+  int64_t n = 0;
+  while (r.next()) ++n;
+  return n;
+}
+
+TEST(LogReader, ReadsEveryEventOfAnIntactLog) {
+  const auto p = scratch("intact");
+  write_log(p, 20);
+  LogReader r(p);
+  ASSERT_TRUE(r.is_open());
+  int k = 0;
+  while (const lcm::LogEvent* ev = r.next()) {
+    EXPECT_EQ(ev->channel, "CH" + std::to_string(k % 3));
+    EXPECT_EQ(ev->datalen, k + 5);
+    EXPECT_EQ(ev->timestamp, 1000 * k);
+    EXPECT_EQ(static_cast<const uint8_t*>(ev->data)[0], k);
+    ++k;
+  }
+  EXPECT_EQ(k, 20);
+  EXPECT_EQ(r.events(), 20);
+  EXPECT_FALSE(r.damage());
+  EXPECT_TRUE(r.readable());
+  EXPECT_EQ(r.damage_warning(), "");
+  fs::remove(p);
+}
+
+// Cut at every byte of event 7 (header, channel, data): the 7 events before it are kept and the
+// damage is reported at event 7's first byte with event 6's timestamp.
+TEST(LogReader, ALogCutInsideAnEventKeepsEveryEventBeforeIt) {
+  const auto p = scratch("cut");
+  const auto offsets = write_log(p, 12);
+  for (int64_t size = offsets[7] + 1; size < offsets[8]; ++size) {
+    write_log(p, 12);
+    cut(p, size);
+    LogReader r(p);
+    EXPECT_EQ(read_all(r), 7) << "cut at " << size;
+    ASSERT_TRUE(r.damage()) << "cut at " << size;
+    EXPECT_EQ(r.damage()->offset, offsets[7]);
+    EXPECT_EQ(r.damage()->event_index, 7);
+    ASSERT_TRUE(r.damage()->last_good_utime);
+    EXPECT_EQ(*r.damage()->last_good_utime, 6000);
+    EXPECT_TRUE(r.readable());
+    EXPECT_NE(r.damage()->reason.find("cut short"), std::string::npos) << r.damage()->reason;
+    EXPECT_NE(r.damage_warning().find("at byte " + std::to_string(offsets[7]) + " (event 7; last good event at log time 0.006 s)"),
+              std::string::npos)
+        << r.damage_warning();
+  }
+  fs::remove(p);
+}
+
+TEST(LogReader, ALogCutBetweenEventsIsIntact) {
+  const auto p = scratch("between");
+  const auto offsets = write_log(p, 12);
+  cut(p, offsets[5]);
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 5);
+  EXPECT_FALSE(r.damage());
+  fs::remove(p);
+}
+
+// lcm::LogFile alone would skip the garbage to the next sync word and carry on silently.
+TEST(LogReader, GarbageInTheMiddleStopsThereInsteadOfBeingSkipped) {
+  const auto p = scratch("garbage_middle");
+  const auto offsets = write_log(p, 12);
+  overwrite(p, offsets[4], "XXXX");
+  LogReader r(p);
+  const lcm::LogEvent* ev = nullptr;
+  for (int k = 0; k < 4; ++k) ASSERT_NE(ev = r.next(), nullptr) << k;
+  // Event 3, the one right before the garbage, is intact and kept.
+  EXPECT_EQ(ev->channel, "CH0");
+  EXPECT_EQ(ev->datalen, 8);
+  EXPECT_EQ(ev->timestamp, 3000);
+  EXPECT_EQ(static_cast<const uint8_t*>(ev->data)[7], 3);
+  EXPECT_EQ(r.next(), nullptr);
+  ASSERT_TRUE(r.damage());
+  EXPECT_EQ(r.damage()->offset, offsets[4]);
+  EXPECT_EQ(r.damage()->reason, "no LCM sync word (found 0x58585858)");
+  fs::remove(p);
+}
+
+TEST(LogReader, AnImpossibleChannelLengthIsDamage) {
+  const auto p = scratch("channel_length");
+  const auto offsets = write_log(p, 6);
+  overwrite(p, offsets[2] + 20, std::string("\x00\x00\x10\x00", 4));  // 4096-byte channel name
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 2);
+  ASSERT_TRUE(r.damage());
+  EXPECT_EQ(r.damage()->reason, "invalid channel length 4096");
+  fs::remove(p);
+}
+
+TEST(LogReader, AHugeDataLengthIsCaughtBeforeAnyAllocation) {
+  const auto p = scratch("data_length");
+  const auto offsets = write_log(p, 6);
+  overwrite(p, offsets[3] + 24, std::string("\x7f\xff\xff\xff", 4));
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 3);
+  ASSERT_TRUE(r.damage());
+  EXPECT_NE(r.damage()->reason.find("event cut short"), std::string::npos) << r.damage()->reason;
+  fs::remove(p);
+}
+
+TEST(LogReader, RandomBytesAreNotAnLcmLog) {
+  const auto p = scratch("random");
+  {
+    std::ofstream out(p, std::ios::binary);
+    std::mt19937 rng(3);
+    for (int i = 0; i < 5000; ++i) out.put(static_cast<char>(rng() & 0xff));
+  }
+  LogReader r(p);
+  ASSERT_TRUE(r.is_open());
+  EXPECT_EQ(read_all(r), 0);
+  EXPECT_FALSE(r.readable());
+  EXPECT_NE(r.unreadable_reason().find("not an LCM log"), std::string::npos) << r.unreadable_reason();
+  fs::remove(p);
+}
+
+TEST(LogReader, AnEmptyFileIsReadableWithNoEvents) {
+  const auto p = scratch("empty");
+  { std::ofstream out(p); }
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 0);
+  EXPECT_TRUE(r.readable());
+  EXPECT_FALSE(r.damage());
+  fs::remove(p);
+}
+
+TEST(LogReader, AMissingFileOrADirectoryIsNotOpen) {
+  LogReader missing(scratch("no_such_file"));
+  EXPECT_FALSE(missing.is_open());
+  EXPECT_FALSE(missing.readable());
+  EXPECT_EQ(missing.next(), nullptr);
+  EXPECT_EQ(missing.unreadable_reason(), scratch("no_such_file").string() + ": missing");
+  LogReader dir(fs::path(::testing::TempDir()));
+  EXPECT_FALSE(dir.is_open());
+  EXPECT_NE(dir.open_error().find("directory"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace forehand::tools

@@ -1,0 +1,111 @@
+// forehand encounters RUN_DIR|LOG...: alogcd for Forehand runs. Tallies the logged ENCOUNTER
+// events, or recomputes them from the logged node reports with new ranges.
+#include <iostream>
+#include <sstream>
+
+#include "tools/encounters/encounter_analysis.hpp"
+#include "tools/encounters/encounter_report.hpp"
+#include "tools/forehand/commands.hpp"
+
+namespace forehand::cli {
+
+namespace {
+
+struct EncountersArgs {
+  std::vector<std::string> inputs;
+  std::string ownship;
+  std::optional<double> encounter_range, near_miss_range, collision_range;
+  std::string mission;
+  bool terse = false, json = false, csv = false;
+};
+
+// The three ranges come together or not at all; a partial set is a usage error naming the
+// missing options, and the order is checked here so the message names the options, not fields.
+std::optional<tools::encounters::Ranges> ranges_of(const EncountersArgs& a, std::string& error) {
+  const std::pair<const char*, const std::optional<double>*> opts[] = {
+      {"--encounter-range", &a.encounter_range}, {"--near-miss-range", &a.near_miss_range}, {"--collision-range", &a.collision_range}};
+  std::string given, missing;
+  const auto append = [](std::string& list, const char* name) { list += (list.empty() ? "" : ", ") + std::string(name); };
+  for (const auto& [name, v] : opts) append(v->has_value() ? given : missing, name);
+  if (given.empty()) return std::nullopt;
+  if (!missing.empty()) {
+    error = "recomputing needs all three ranges: missing " + missing;
+    return std::nullopt;
+  }
+  const tools::encounters::Ranges r{*a.encounter_range, *a.near_miss_range, *a.collision_range};
+  if (!(r.collision <= r.near_miss && r.near_miss <= r.encounter)) {
+    std::ostringstream os;
+    os << "ranges out of order: need --collision-range (" << r.collision << ") <= --near-miss-range (" << r.near_miss
+       << ") <= --encounter-range (" << r.encounter << ")";
+    error = os.str();
+  }
+  return r;
+}
+
+int encounters(const EncountersArgs& a) {
+  std::string error;
+  tools::encounters::Options o;
+  o.ownship = a.ownship;
+  o.ranges = ranges_of(a, error);
+  if (!error.empty()) {
+    std::cerr << "forehand encounters: " << error << "\n";
+    return kEncountersUnreadable;
+  }
+  if (!a.mission.empty()) o.mission = a.mission;
+  const auto analysis = tools::encounters::analyse(a.inputs, o);
+  for (const auto& e : analysis.errors) std::cerr << "forehand encounters: " << e << "\n";
+  for (const auto& w : analysis.warnings) std::cerr << "forehand encounters: warning: " << w << "\n";
+  if (a.json) {
+    std::cout << tools::encounters::to_json(analysis).dump(2) << "\n";
+  } else if (a.csv) {
+    std::cout << tools::encounters::format_csv(analysis);
+  } else if (a.terse) {
+    std::cout << tools::encounters::format_terse(analysis);
+  } else {
+    std::cout << tools::encounters::format_report(analysis);
+  }
+  return tools::encounters::exit_code(analysis);
+}
+
+}  // namespace
+
+void add_encounters(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<EncountersArgs>();
+  CLI::App* sub = app.add_subcommand("encounters", "encounter / near-miss / collision report of runs (like alogcd)");
+  sub->add_option("inputs", a->inputs, "run directories (their logs/shoreside.lcmlog) or shoreside LCM log files")->required();
+  sub->add_option("--ownship", a->ownship, "count only the pairs with this vessel");
+  auto* enc = sub->add_option("--encounter-range", a->encounter_range,
+                              "recompute from the logged node reports: a pass within this is an encounter, m")
+                  ->check(CLI::NonNegativeNumber);
+  sub->add_option("--near-miss-range", a->near_miss_range, "... a near miss, m (with --encounter-range)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--collision-range", a->collision_range, "... a collision, m (with --encounter-range)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--mission", a->mission,
+                  "for LOG inputs: the mission whose shoreside.collisions ignore_groups, swing_range and max_gap a "
+                  "recomputation uses (a RUN_DIR uses its own mission.yaml)")
+      ->needs(enc)
+      ->check(CLI::ExistingFile);
+  auto* terse = sub->add_flag("-t,--terse", a->terse, "one line: encounters/near misses/collisions");
+  auto* json = sub->add_flag("--json", a->json, "JSON: figures, every event, warnings");
+  auto* csv = sub->add_flag("--csv", a->csv, "CSV: one row per event (t,a,b,cpa_m,class,x,y,log)");
+  json->excludes(csv)->excludes(terse);
+  csv->excludes(terse);
+  sub->footer(
+      "Without ranges it tallies the ENCOUNTER events the shoreside logged. With all three ranges it\n"
+      "recomputes the events from the logged NODE_REPORTs with the shoreside's own detector, pairing and\n"
+      "ignore groups (from the run's mission.yaml), so the run's own ranges reproduce the logged tally.\n"
+      "Encounters counts every event; Near Misses counts near misses and collisions (as alogcd). A\n"
+      "truncated or corrupt log gives a warning naming where the damage starts, and the result of\n"
+      "everything before it.\n"
+      "Examples:\n"
+      "  forehand encounters runs/b6                         # the logged tally of a run\n"
+      "  forehand encounters runs/b6 --ownship nelson --encounter-range 50 --near-miss-range 10 --collision-range 3\n"
+      "  forehand encounters runs/*/logs/shoreside.lcmlog --terse\n"
+      "Output (non-terse):\n"
+      "  Encounters:  12  (avg 41.27 m)\n"
+      "  Near Misses: 3  (avg 9.80 m)\n"
+      "  Collisions:  0  (avg 0.00 m)\n"
+      "Exit codes (alogcd's): 0 ok, 1 an input cannot be read or bad arguments, 2 collisions, 3 no encounters.");
+  sub->callback([a, &exit_code] { exit_code = encounters(*a); });
+}
+
+}  // namespace forehand::cli

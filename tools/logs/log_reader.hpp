@@ -1,0 +1,91 @@
+#pragma once
+// A streaming reader of one LCM log file (the lcm-logger format), event by event, that finds
+// where a truncated or corrupt log stops being readable. Every log tool reads through it.
+//
+// Why not lcm::LogFile alone: its readNextEvent returns NULL both at the end of the file and at
+// damage, and it skips any garbage up to the next sync word without saying so. This reader
+// checks each event's framing (sync word at the expected offset, sane channel and data lengths,
+// the whole event inside the file) before handing it to lcm::LogFile, and stops at the first
+// bad event, so a caller keeps exactly the events before the damage and can say where it is.
+// (lcm::LogFile also refuses an intact event followed by garbage; the reader reads that one
+// event itself, so it is kept too.)
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace forehand::tools {
+
+/// Where and why a log stops being readable.
+struct LogDamage {
+  int64_t offset = 0;         // byte offset of the first bad event
+  int64_t event_index = 0;    // its number in the file, from 0 (= the intact events before it)
+  std::optional<int64_t> last_good_utime;  // log timestamp of the last intact event, microseconds
+  std::string reason;         // e.g. "event cut short: 212 of 540 bytes"
+};
+
+class LogReader {
+ public:
+  /// Opens `path`; never throws. A missing or unopenable file leaves is_open() false.
+  explicit LogReader(std::filesystem::path path);
+  ~LogReader();
+  LogReader(const LogReader&) = delete;
+  LogReader& operator=(const LogReader&) = delete;
+
+  bool is_open() const { return log_ != nullptr; }
+  /// Why the file could not be opened ("missing", "is a directory", ...); empty when open.
+  const std::string& open_error() const { return open_error_; }
+
+  /// The next intact event (valid until the next call), or nullptr at the end of the file or at
+  /// the first damage (then damage() says where). Bytes appended after opening are not read.
+  const lcm::LogEvent* next();
+
+  /// Set once next() has stopped at a damaged event.
+  const std::optional<LogDamage>& damage() const { return damage_; }
+  /// Intact events returned so far.
+  int64_t events() const { return events_; }
+  /// Byte offset where the event last returned by next() starts.
+  int64_t last_offset() const { return last_offset_; }
+  /// Size of the file when opened, bytes.
+  int64_t size() const { return size_; }
+  const std::filesystem::path& path() const { return path_; }
+
+  /// False when nothing usable is in the file: it could not be opened, or its very first event
+  /// is already damaged (not an LCM log). An empty file is readable (no events).
+  bool readable() const { return is_open() && !(damage_ && damage_->event_index == 0); }
+
+  /// One line for the user: "<path>: <reason> at byte N (event K; last good event at log time
+  /// T s); the K events before it are used". Empty when the log is intact.
+  std::string damage_warning() const;
+  /// One line explaining why the file is not readable() (missing, not an LCM log, ...).
+  std::string unreadable_reason() const;
+
+ private:
+  const lcm::LogEvent* fail(std::string reason);  // records the damage; returns nullptr
+  // Reads the event at `at` (framing already checked) without lcm::LogFile.
+  const lcm::LogEvent* read_here(int64_t at, const unsigned char* header, int32_t channel_len, int32_t data_len);
+
+  std::filesystem::path path_;
+  std::unique_ptr<lcm::LogFile> log_;
+  std::string open_error_;
+  int64_t size_ = 0;
+  int64_t events_ = 0;
+  int64_t last_offset_ = 0;
+  std::optional<int64_t> last_utime_;
+  std::optional<LogDamage> damage_;
+  lcm::LogEvent own_event_{};  // an event read by read_here, and its data
+  std::vector<uint8_t> own_data_;
+};
+
+/// Decodes one logged message; false when the bytes are not exactly one T.
+template <class T>
+bool decode_event(const lcm::LogEvent& ev, T& out) {
+  return out.decode(ev.data, 0, ev.datalen) == ev.datalen;
+}
+
+}  // namespace forehand::tools
