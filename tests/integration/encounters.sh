@@ -6,7 +6,7 @@ source "$(dirname "$0")/lib.sh"
 in_own_netns "$@"
 MISSION="$SRC/missions/thesis/batch6_density.yaml"
 FH="$BIN/forehand"
-"$FH" run "$MISSION" --duration 1500 --out "$WORK/run" -q > /dev/null
+"$FH" run "$MISSION" --duration 900 --out "$WORK/run" -q > /dev/null
 RUN="$WORK/run"
 
 enc() {  # enc ARGS... -> stdout in $WORK/out, stderr in $WORK/err, exit code in $rc

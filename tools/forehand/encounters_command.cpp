@@ -1,5 +1,6 @@
 // forehand encounters RUN_DIR|LOG...: alogcd for Forehand runs. Tallies the logged ENCOUNTER
 // events, or recomputes them from the logged node reports with new ranges.
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -31,6 +32,14 @@ std::optional<tools::encounters::Ranges> ranges_of(const EncountersArgs& a, std:
   if (!missing.empty()) {
     error = "recomputing needs all three ranges: missing " + missing;
     return std::nullopt;
+  }
+  for (const auto& [name, v] : opts) {
+    if (!std::isfinite(**v) || **v < 0) {
+      std::ostringstream os;
+      os << name << " " << **v << ": must be a number >= 0 (metres)";
+      error = os.str();
+      return std::nullopt;
+    }
   }
   const tools::encounters::Ranges r{*a.encounter_range, *a.near_miss_range, *a.collision_range};
   if (!(r.collision <= r.near_miss && r.near_miss <= r.encounter)) {
@@ -75,10 +84,9 @@ void add_encounters(CLI::App& app, int& exit_code) {
   sub->add_option("inputs", a->inputs, "run directories (their logs/shoreside.lcmlog) or shoreside LCM log files")->required();
   sub->add_option("--ownship", a->ownship, "count only the pairs with this vessel");
   auto* enc = sub->add_option("--encounter-range", a->encounter_range,
-                              "recompute from the logged node reports: a pass within this is an encounter, m")
-                  ->check(CLI::NonNegativeNumber);
-  sub->add_option("--near-miss-range", a->near_miss_range, "... a near miss, m (with --encounter-range)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--collision-range", a->collision_range, "... a collision, m (with --encounter-range)")->check(CLI::NonNegativeNumber);
+                              "recompute from the logged node reports: a pass within this is an encounter, m");
+  sub->add_option("--near-miss-range", a->near_miss_range, "... a near miss, m (with --encounter-range)");
+  sub->add_option("--collision-range", a->collision_range, "... a collision, m (with --encounter-range)");
   sub->add_option("--mission", a->mission,
                   "for LOG inputs: the mission whose shoreside.collisions ignore_groups, swing_range and max_gap a "
                   "recomputation uses (a RUN_DIR uses its own mission.yaml)")

@@ -1,4 +1,4 @@
-// `forehand encounters` on a real in-process run of thesis batch 6 (density group, 1500 s):
+// `forehand encounters` on a real in-process run of thesis batch 6 (density group, 900 s):
 // recomputing with the run's own ranges reproduces the logged tally event for event, and a
 // log cut in the middle of an event is handled.
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ class EncountersOfARun : public ::testing::Test {
     dir_ = new RunDir{fs::path(::testing::TempDir()) / ("forehand_encounters_run_" + std::to_string(::getpid()))};
     fs::remove_all(dir_->root);
     mission::Mission m = mission::load_mission(std::string(FOREHAND_SOURCE_DIR) + "/missions/thesis/batch6_density.yaml");
-    m.duration = 1500;
+    m.duration = 900;  // nine events by then, one a collision; keeps the test short
     summary_ = new nlohmann::json(run_inprocess(m, *dir_, {false}));
     logged_ = new Analysis(analyse({dir_->root.string()}, {}));
   }
