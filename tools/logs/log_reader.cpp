@@ -72,7 +72,9 @@ const lcm::LogEvent* LogReader::fail(std::string reason) {
 const lcm::LogEvent* LogReader::next() {
   if (!log_ || damage_) return nullptr;
   FILE* f = log_->getFilePtr();
-  const int64_t at = ftello(f);
+  // The position is tracked here rather than asked of the FILE: every ftello or fseeko is a
+  // system call, and a long run's log has millions of events.
+  const int64_t at = pos_;
   if (at >= size_) return nullptr;  // a clean end: the last event ended exactly at the end of the file
   last_offset_ = at;
 
@@ -99,18 +101,14 @@ const lcm::LogEvent* LogReader::next() {
     return fail("event cut short: " + std::to_string(left) + " of " + std::to_string(whole) + " bytes");
   }
 
-  // lcm::LogFile also looks at the 4 bytes after the event and refuses an intact event that is
-  // followed by garbage (and, when fewer than 4 bytes follow, leaves the file position inside
-  // them). Such an event is read here instead, so the damage is reported after it, not before.
-  bool followed_by_sync = true;
-  if (left - whole >= 4) {
-    std::array<unsigned char, 4> next_word{};
-    if (fseeko(f, at + whole, SEEK_SET) != 0 || std::fread(next_word.data(), 1, 4, f) != 4) return fail("unreadable event");
-    followed_by_sync = big_endian(next_word.data(), 4) == kSyncWord;
-    if (fseeko(f, at, SEEK_SET) != 0) return fail("cannot seek back");
-  }
-  const lcm::LogEvent* ev = followed_by_sync ? log_->readNextEvent() : read_here(at, h.data(), channel_len, data_len);
-  if (!ev || fseeko(f, at + whole, SEEK_SET) != 0) return fail("unreadable event");
+  // lcm::LogFile also looks at the 4 bytes after the event: it refuses an intact event that is
+  // followed by garbage, so that one is read here instead and the damage is reported after it;
+  // and when 1 to 3 bytes follow it leaves the file position inside them, so it is put back.
+  const lcm::LogEvent* ev = log_->readNextEvent();
+  if (!ev) ev = read_here(at, h.data(), channel_len, data_len);
+  if (!ev) return fail("unreadable event");
+  pos_ = at + whole;
+  if ((ev == &own_event_ || size_ - pos_ < 4) && fseeko(f, pos_, SEEK_SET) != 0) return fail("cannot seek");
   ++events_;
   last_utime_ = ev->timestamp;
   return ev;

@@ -74,6 +74,7 @@ class LogReader {
   std::unique_ptr<lcm::LogFile> log_;
   std::string open_error_;
   int64_t size_ = 0;
+  int64_t pos_ = 0;  // offset of the next event
   int64_t events_ = 0;
   int64_t last_offset_ = 0;
   std::optional<int64_t> last_utime_;
