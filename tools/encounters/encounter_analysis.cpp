@@ -115,7 +115,13 @@ encounter::EncounterParams recompute_params(const std::optional<std::filesystem:
 
 Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
   Analysis a;
-  for (const auto& in : inputs) analyse_one(in, o, a);
+  for (const auto& in : inputs) {
+    try {
+      analyse_one(in, o, a);
+    } catch (const std::exception& e) {  // e.g. a filesystem error on a path we may not read
+      a.errors.push_back(in + ": " + e.what());
+    }
+  }
   return a;
 }
 

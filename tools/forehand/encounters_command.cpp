@@ -65,7 +65,8 @@ int encounters(const EncountersArgs& a) {
   for (const auto& e : analysis.errors) std::cerr << "forehand encounters: " << e << "\n";
   for (const auto& w : analysis.warnings) std::cerr << "forehand encounters: warning: " << w << "\n";
   if (a.json) {
-    std::cout << tools::encounters::to_json(analysis).dump(2) << "\n";
+    // A garbled name in a log must not stop the report: invalid UTF-8 is replaced, not thrown.
+    std::cout << tools::encounters::to_json(analysis).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else if (a.csv) {
     std::cout << tools::encounters::format_csv(analysis);
   } else if (a.terse) {

@@ -33,6 +33,9 @@ class LogWriter {
   void write(const std::string& channel, int64_t utime, const T& msg) {
     std::vector<uint8_t> buf(static_cast<size_t>(msg.getEncodedSize()));
     msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    write_raw(channel, utime, buf);
+  }
+  void write_raw(const std::string& channel, int64_t utime, std::vector<uint8_t> buf) {
     lcm::LogEvent ev;
     ev.timestamp = utime;
     ev.channel = channel;
@@ -182,6 +185,23 @@ TEST(EncounterTally, ExitCodesFollowAlogcd) {
   fs::remove(quiet);
   fs::remove(clear);
   fs::remove(garbage);
+}
+
+// Intact framing, garbage inside: the message is skipped with a warning, the rest is counted.
+TEST(EncounterTally, AGarbledEncounterMessageIsSkippedWithAWarning) {
+  const auto p = scratch("garbled");
+  {
+    LogWriter w(p);
+    w.write("ENCOUNTER", 1, encounter(1, "abe", "ben", 30, "encounter"));
+    w.write_raw("ENCOUNTER", 2, {0xde, 0xad, 0xbe, 0xef, 1, 2, 3});
+    w.write("ENCOUNTER", 3, encounter(3, "abe", "ben", 4, "collision"));
+  }
+  const Analysis a = analyse({p.string()}, {});
+  EXPECT_EQ(format_terse(a), "2/1/1\n");
+  ASSERT_EQ(a.warnings.size(), 1u);
+  EXPECT_EQ(a.warnings[0], p.string() + ": 1 garbled ENCOUNTER message(s) skipped");
+  EXPECT_EQ(exit_code(a), 2);
+  fs::remove(p);
 }
 
 // abe runs east along y = 0 at 2 m/s from x = -100, reporting at 1 Hz; ben sits at (0, 8), cal
