@@ -1,6 +1,15 @@
-# forehand_tools: run directories, log summaries and the launcher, shared by the CLI and tests.
-file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp)
-add_library(forehand_tools STATIC ${TOOL_SOURCES})
+# forehand_tools: run directories, log summaries, the launcher and the replay, shared by the CLI and tests.
+file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp replay/*.cpp)
+# The replay page template becomes a C++ string at build time (replay/embed_page.cmake).
+set(REPLAY_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/replay_page.cpp)
+add_custom_command(
+  OUTPUT ${REPLAY_PAGE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page.html -DOUT=${REPLAY_PAGE_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/embed_page.cmake
+  DEPENDS replay/replay_page.html replay/embed_page.cmake
+  COMMENT "embedding the replay page")
+set_source_files_properties(${REPLAY_PAGE_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+add_library(forehand_tools STATIC ${TOOL_SOURCES} ${REPLAY_PAGE_CPP})
 target_include_directories(forehand_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forehand_tools PUBLIC forehand_apps forehand_shoreside)
 

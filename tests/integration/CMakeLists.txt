@@ -8,6 +8,11 @@ foreach(script app_cli bad_input determinism both_hosts commands no_route fleet 
 endforeach()
 set_tests_properties(integration.both_hosts integration.commands integration.fleet integration.garbled
   integration.comms_range integration.isolation integration.faults PROPERTIES RUN_SERIAL TRUE)
+# The replay test renders its page in headless Chromium; it skips (77) only without chromium.
+add_test(NAME integration.replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay.sh)
+set_tests_properties(integration.replay PROPERTIES
+  ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # A test-only tool that floods every bus of a mission with random bytes.
 add_executable(forehand-garble garble.cpp)

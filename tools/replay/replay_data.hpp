@@ -1,0 +1,81 @@
+#pragma once
+// What a replay shows, read from a run directory of either host: every vessel's track, the
+// shoreside's encounter events and the lane polygon(s). No HTML here (see replay_html.hpp).
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace forehand::replay {
+
+/// One pose of a vessel. Mission time, metres east/north, compass degrees, m/s.
+struct Pose {
+  double t = 0;
+  double x = 0;
+  double y = 0;
+  double heading = 0;
+  double speed = 0;
+};
+
+struct Track {
+  std::string name;
+  std::string group;        // from the mission ("" when unknown)
+  std::string source;       // "NAV" (the vessel's own log) or "NODE_REPORT" (the shoreside's)
+  size_t samples_read = 0;  // before decimation
+  std::vector<Pose> poses;  // in time order, decimated
+};
+
+/// One ENCOUNTER event of the shoreside's collision detector.
+struct Encounter {
+  double t = 0;  // mission time of the CPA, s
+  std::string a, b;
+  double cpa = 0;             // m
+  std::string event_class;    // "encounter" | "near_miss" | "collision"
+  double x = 0, y = 0;        // midpoint of the pair at CPA
+};
+
+/// A polygon to draw, e.g. the DensityCount behavior's traffic lane.
+struct Polygon {
+  std::string label;   // "lane", or the VISUAL label
+  std::string source;  // where it came from, e.g. "mission.yaml nelson/density_count" or "VISUAL nelson/density_count"
+  std::vector<std::pair<double, double>> points;
+};
+
+struct ReplayData {
+  std::string mission;  // mission name ("" when the run has no readable mission.yaml)
+  std::string host;     // "inprocess" | "process" | "" (from summary.json)
+  std::string run_dir;
+  double t_begin = 0, t_end = 0;  // span of everything shown, s
+  std::vector<Track> tracks;      // mission order
+  std::vector<Encounter> encounters;
+  std::vector<Polygon> polygons;
+  std::vector<std::string> warnings;  // one line each, naming the file
+};
+
+struct ReplayOptions {
+  std::optional<double> from;  // mission seconds; nothing earlier is shown
+  std::optional<double> to;    // nothing later is shown
+  size_t max_points = 4000;    // per track, after the time window (>= 2)
+};
+
+/// The directory is not a run directory at all (not a directory, or neither mission.yaml nor logs/).
+class NotARunDir : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a run directory. Vessels come from its mission.yaml (or, without one, from the log
+/// names). A vessel's track is NAV from logs/<vessel>.lcmlog; when that log is missing or has
+/// no NAV, the shoreside's NODE_REPORTs of that vessel. Encounters are the ENCOUNTER events of
+/// logs/shoreside.lcmlog; polygons the mission's density_count lanes and any VISUAL polygon.
+/// Missing, corrupt or truncated logs become warnings and the rest is still read.
+/// Throws NotARunDir, or std::invalid_argument for bad options.
+ReplayData extract_replay(const std::filesystem::path& run_dir, const ReplayOptions& options);
+
+/// At most `max_points` poses (>= 2) spread evenly over the track's time span, always keeping the
+/// first and the last; a track already short enough is returned as it is.
+std::vector<Pose> decimate(const std::vector<Pose>& poses, size_t max_points);
+
+}  // namespace forehand::replay

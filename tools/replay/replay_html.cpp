@@ -1,0 +1,100 @@
+#include "tools/replay/replay_html.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "tools/replay/replay_page.hpp"
+
+namespace forehand::replay {
+
+namespace {
+
+// Blues, purples, greens and browns: none close to the encounter classes' yellow, orange and
+// red, nor to the grey lane, so a track pixel is never mistaken for either.
+constexpr std::array<const char*, 10> kTrackPalette = {"#1f5fd6", "#8e24aa", "#00897b", "#d81b8c", "#6d4c41",
+                                                       "#283593", "#0097c4", "#558b2f", "#7e57c2", "#37474f"};
+
+double round_to(double v, double unit) { return std::round(v / unit) * unit; }
+
+constexpr const char* kPlaceholder = "__REPLAY_DATA__";
+
+}  // namespace
+
+std::string track_colour(size_t i) { return kTrackPalette[i % kTrackPalette.size()]; }
+
+std::string encounter_colour(const std::string& event_class) {
+  if (event_class == "encounter") return "#f2c200";
+  if (event_class == "near_miss") return "#f57c00";
+  if (event_class == "collision") return "#e0001b";
+  return "#9e9e9e";
+}
+
+nlohmann::json to_page_json(const ReplayData& d) {
+  using nlohmann::json;
+  json j;
+  j["mission"] = d.mission;
+  j["host"] = d.host;
+  j["run_dir"] = d.run_dir;
+  j["t_begin"] = round_to(d.t_begin, 0.01);
+  j["t_end"] = round_to(d.t_end, 0.01);
+  j["warnings"] = d.warnings;
+  json vessels = json::array();
+  for (size_t i = 0; i < d.tracks.size(); ++i) {
+    const Track& tr = d.tracks[i];
+    json t = json::array(), x = json::array(), y = json::array(), h = json::array(), v = json::array();
+    for (const Pose& p : tr.poses) {
+      t.push_back(round_to(p.t, 0.01));
+      x.push_back(round_to(p.x, 0.01));
+      y.push_back(round_to(p.y, 0.01));
+      h.push_back(round_to(p.heading, 0.1));
+      v.push_back(round_to(p.speed, 0.01));
+    }
+    vessels.push_back({{"name", tr.name}, {"group", tr.group}, {"source", tr.source}, {"colour", track_colour(i)},
+                       {"samples_read", tr.samples_read}, {"t", t}, {"x", x}, {"y", y}, {"h", h}, {"v", v}});
+  }
+  j["vessels"] = vessels;
+  json encounters = json::array();
+  for (const Encounter& e : d.encounters) {
+    encounters.push_back({{"t", round_to(e.t, 0.01)}, {"a", e.a}, {"b", e.b}, {"cpa", round_to(e.cpa, 0.01)},
+                          {"class", e.event_class}, {"x", round_to(e.x, 0.01)}, {"y", round_to(e.y, 0.01)}});
+  }
+  j["encounters"] = encounters;
+  json polygons = json::array();
+  for (const Polygon& p : d.polygons) {
+    json x = json::array(), y = json::array();
+    for (const auto& [px, py] : p.points) {
+      x.push_back(round_to(px, 0.01));
+      y.push_back(round_to(py, 0.01));
+    }
+    polygons.push_back({{"label", p.label}, {"source", p.source}, {"x", x}, {"y", y}});
+  }
+  j["polygons"] = polygons;
+  json classes = json::object();
+  for (const char* c : {"encounter", "near_miss", "collision"}) classes[c] = encounter_colour(c);
+  j["class_colours"] = classes;
+  return j;
+}
+
+std::string render_html(const ReplayData& data) {
+  // Invalid UTF-8 from a damaged log becomes U+FFFD instead of an exception.
+  std::string json = to_page_json(data).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  // Inside <script> only "</script" or "<!--" could end the block early; '<' appears in JSON
+  // only inside strings, where \u003c means the same.
+  std::string safe;
+  safe.reserve(json.size());
+  for (char c : json) {
+    if (c == '<') {
+      safe += "\\u003c";
+    } else {
+      safe += c;
+    }
+  }
+  std::string page = kReplayPage;
+  const size_t at = page.find(kPlaceholder);
+  if (at == std::string::npos) throw std::logic_error("replay page template has no data placeholder");
+  page.replace(at, std::char_traits<char>::length(kPlaceholder), safe);
+  return page;
+}
+
+}  // namespace forehand::replay
