@@ -43,10 +43,15 @@ int replay_run(const ReplayArgs& a) {
     poses += t.poses.size();
   }
   if (tracks == 0 && data.encounters.empty()) {
-    std::cerr << "forehand replay: " << a.run_dir << ": nothing to replay (no track and no encounter could be read)\n";
+    std::cerr << "forehand replay: " << a.run_dir << ": nothing to replay (no track and no encounter could be read"
+              << (a.from || a.to ? " within --from/--to" : "") << ")\n";
     return kFailed;
   }
   const std::filesystem::path out = a.out.empty() ? std::filesystem::path(a.run_dir) / "replay.html" : std::filesystem::path(a.out);
+  if (std::filesystem::is_directory(out)) {
+    std::cerr << "forehand replay: -o " << out.string() << ": is a directory; give the HTML file to write\n";
+    return kUsage;
+  }
   const std::string page = replay::render_html(data);
   try {
     tools::write_file_atomically(out, page);
