@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config liblcm-dev liblcm-bin libeigen3-dev cyclonedds-dev cyclonedds-tools
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev iproute2 python3 time
-          chromium)  # chromium: headless rendering of the replay page in tests/integration/replay.sh
+          chromium fonts-liberation)  # headless rendering of the replay page (tests/integration/replay.sh)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
