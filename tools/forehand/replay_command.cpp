@@ -75,7 +75,7 @@ void add_replay(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--out", a->out, "HTML file to write (default: RUN_DIR/replay.html)");
   sub->add_option("--from", a->from, "show nothing before this mission time, seconds");
   sub->add_option("--to", a->to, "show nothing after this mission time, seconds");
-  sub->add_option("--max-points", a->max_points, "most points per track, spread evenly in time (keeps long runs small)")
+  sub->add_option("--max-points", a->max_points, "most points per track; the ones that shape the track are kept (keeps long runs small)")
       ->capture_default_str()
       ->check(CLI::Range(size_t{2}, size_t{10'000'000}));
   sub->add_flag("-q,--quiet", a->quiet, "no summary line");

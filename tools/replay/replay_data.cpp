@@ -211,25 +211,6 @@ void sort_unique(std::vector<Pose>& poses) {
 
 }  // namespace
 
-std::vector<Pose> decimate(const std::vector<Pose>& poses, size_t max_points) {
-  if (max_points < 2) throw std::invalid_argument("max_points must be at least 2");
-  if (poses.size() <= max_points) return poses;
-  std::vector<Pose> out;
-  out.reserve(max_points);
-  const double t0 = poses.front().t;
-  const double step = (poses.back().t - t0) / static_cast<double>(max_points - 1);
-  size_t i = 0;
-  // Bin k takes the first pose at or after t0 + k * step; the last bin is the last pose.
-  for (size_t k = 0; k + 1 < max_points; ++k) {
-    const double target = t0 + static_cast<double>(k) * step;
-    while (i < poses.size() - 1 && poses[i].t < target) ++i;
-    if (i >= poses.size() - 1) break;
-    if (out.empty() || poses[i].t > out.back().t) out.push_back(poses[i]);
-  }
-  out.push_back(poses.back());
-  return out;
-}
-
 ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options) {
   if (options.max_points < 2) throw std::invalid_argument("--max-points must be at least 2");
   if (options.from && options.to && !(*options.from < *options.to)) throw std::invalid_argument("--from must be before --to");
@@ -279,7 +260,7 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
   for (auto& t : d.tracks) {
     sort_unique(t.poses);
     t.samples_read = t.poses.size();
-    t.poses = decimate(t.poses, options.max_points);
+    t.poses = decimate(t.poses, options.max_points, options.tolerance_m);
     if (t.poses.empty()) continue;
     any = true;
     lo = std::min(lo, t.poses.front().t);

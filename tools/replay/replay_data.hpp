@@ -9,23 +9,16 @@
 #include <string>
 #include <vector>
 
-namespace forehand::replay {
+#include "tools/replay/decimate.hpp"
 
-/// One pose of a vessel. Mission time, metres east/north, compass degrees, m/s.
-struct Pose {
-  double t = 0;
-  double x = 0;
-  double y = 0;
-  double heading = 0;
-  double speed = 0;
-};
+namespace forehand::replay {
 
 struct Track {
   std::string name;
   std::string group;        // from the mission ("" when unknown)
   std::string source;       // "NAV" (the vessel's own log) or "NODE_REPORT" (the shoreside's)
   size_t samples_read = 0;  // before decimation
-  std::vector<Pose> poses;  // in time order, decimated
+  std::vector<Pose> poses;  // in time order, thinned by decimate()
 };
 
 /// One ENCOUNTER event of the shoreside's collision detector.
@@ -58,7 +51,8 @@ struct ReplayData {
 struct ReplayOptions {
   std::optional<double> from;  // mission seconds; nothing earlier is shown
   std::optional<double> to;    // nothing later is shown
-  size_t max_points = 4000;    // per track, after the time window (>= 2)
+  size_t max_points = 4000;    // per track, after the time window (>= 2); see decimate()
+  double tolerance_m = 0.01;   // poses this close to the thinned track are dropped; < 0 keeps all up to max_points
 };
 
 /// The directory is not a run directory at all (not a directory, or neither mission.yaml nor logs/).
@@ -73,9 +67,5 @@ class NotARunDir : public std::runtime_error {
 /// Missing, corrupt or truncated logs become warnings and the rest is still read.
 /// Throws NotARunDir, or std::invalid_argument for bad options.
 ReplayData extract_replay(const std::filesystem::path& run_dir, const ReplayOptions& options);
-
-/// At most `max_points` poses (>= 2) spread evenly over the track's time span, always keeping the
-/// first and the last; a track already short enough is returned as it is.
-std::vector<Pose> decimate(const std::vector<Pose>& poses, size_t max_points);
 
 }  // namespace forehand::replay

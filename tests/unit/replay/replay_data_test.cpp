@@ -47,13 +47,14 @@ TEST(ReplayExtract, TracksComeFromEachVesselsNavInMissionOrder) {
   for (const Track* t : {&ann, &bob}) {
     EXPECT_EQ(t->source, "NAV");
     EXPECT_EQ(t->samples_read, size_t{RunFixture::kNav});
-    ASSERT_EQ(t->poses.size(), size_t{RunFixture::kNav});
+    ASSERT_GE(t->poses.size(), 2u);
     for (size_t i = 1; i < t->poses.size(); ++i) ASSERT_GT(t->poses[i].t, t->poses[i - 1].t);
   }
   EXPECT_DOUBLE_EQ(ann.poses.front().x, 0);
   EXPECT_NEAR(ann.poses.back().x, 100, 1e-9);
   EXPECT_DOUBLE_EQ(ann.poses.back().y, 0);
-  EXPECT_DOUBLE_EQ(ann.poses[500].heading, 90);
+  EXPECT_DOUBLE_EQ(ann.poses.front().heading, 90);
+  EXPECT_DOUBLE_EQ(bob.poses.back().heading, 0);
   EXPECT_DOUBLE_EQ(bob.poses.front().x, 50);  // NAV, not the shoreside's reports 1000 m away
   EXPECT_NEAR(bob.poses.back().y, 50, 1e-9);
   EXPECT_DOUBLE_EQ(d.t_begin, 0);
@@ -107,7 +108,7 @@ TEST(ReplayExtract, WithoutMissionVesselsAreTheLogNames) {
   ASSERT_EQ(d.tracks.size(), 2u);
   EXPECT_EQ(d.tracks[0].name, "ann");
   EXPECT_EQ(d.tracks[1].name, "bob");
-  EXPECT_EQ(d.tracks[1].poses.size(), size_t{RunFixture::kNav});
+  EXPECT_EQ(d.tracks[1].samples_read, size_t{RunFixture::kNav});
 }
 
 TEST(ReplayExtract, MissingShoresideLogLeavesTracksAndWarns) {
@@ -116,7 +117,7 @@ TEST(ReplayExtract, MissingShoresideLogLeavesTracksAndWarns) {
   const ReplayData d = extract_replay(f.dir, {});
   EXPECT_TRUE(d.encounters.empty());
   ASSERT_EQ(d.tracks.size(), 2u);
-  EXPECT_EQ(d.tracks[0].poses.size(), size_t{RunFixture::kNav});
+  EXPECT_EQ(d.tracks[0].samples_read, size_t{RunFixture::kNav});
   EXPECT_TRUE(any_warning(d, "shoreside.lcmlog", "missing")) << all_warnings(d);
 }
 
@@ -128,7 +129,7 @@ TEST(ReplayExtract, MissingVesselLogFallsBackToShoresideReports) {
   EXPECT_EQ(d.tracks[0].source, "NAV");
   const Track& bob = d.tracks[1];
   EXPECT_EQ(bob.source, "NODE_REPORT");
-  ASSERT_EQ(bob.poses.size(), size_t{RunFixture::kReports});
+  ASSERT_EQ(bob.samples_read, size_t{RunFixture::kReports});
   EXPECT_DOUBLE_EQ(bob.poses.front().x, 1050);
   EXPECT_TRUE(any_warning(d, "bob.lcmlog", "missing")) << all_warnings(d);
   EXPECT_TRUE(any_warning(d, "bob", "NODE_REPORT")) << all_warnings(d);
@@ -140,7 +141,7 @@ TEST(ReplayExtract, MissingVesselLogAndNoShoresideMeansNoTrackForThatVesselOnly)
   fs::remove(f.log("shoreside"));
   const ReplayData d = extract_replay(f.dir, {});
   ASSERT_EQ(d.tracks.size(), 2u);
-  EXPECT_EQ(d.tracks[0].poses.size(), size_t{RunFixture::kNav});
+  EXPECT_EQ(d.tracks[0].samples_read, size_t{RunFixture::kNav});
   EXPECT_TRUE(d.tracks[1].poses.empty());
   EXPECT_TRUE(any_warning(d, "bob", "no track")) << all_warnings(d);
 }
@@ -151,10 +152,10 @@ TEST(ReplayExtract, TruncatedVesselLogKeepsWhatCameBefore) {
   const ReplayData d = extract_replay(f.dir, {});
   const Track& ann = d.tracks[0];
   EXPECT_EQ(ann.source, "NAV");
-  EXPECT_GT(ann.poses.size(), size_t{RunFixture::kNav} / 3);
-  EXPECT_LT(ann.poses.size(), size_t{RunFixture::kNav} * 2 / 3);
+  EXPECT_GT(ann.samples_read, size_t{RunFixture::kNav} / 3);
+  EXPECT_LT(ann.samples_read, size_t{RunFixture::kNav} * 2 / 3);
   EXPECT_TRUE(any_warning(d, "ann.lcmlog", "truncated or corrupt at byte")) << all_warnings(d);
-  EXPECT_EQ(d.tracks[1].poses.size(), size_t{RunFixture::kNav});
+  EXPECT_EQ(d.tracks[1].samples_read, size_t{RunFixture::kNav});
 }
 
 TEST(ReplayExtract, GarbageVesselLogIsReportedAndReplacedByReports) {
@@ -167,7 +168,7 @@ TEST(ReplayExtract, GarbageVesselLogIsReportedAndReplacedByReports) {
   const ReplayData d = extract_replay(f.dir, {});
   EXPECT_TRUE(any_warning(d, "bob.lcmlog", "not an LCM log")) << all_warnings(d);
   EXPECT_EQ(d.tracks[1].source, "NODE_REPORT");
-  EXPECT_EQ(d.tracks[0].poses.size(), size_t{RunFixture::kNav});
+  EXPECT_EQ(d.tracks[0].samples_read, size_t{RunFixture::kNav});
 }
 
 TEST(ReplayLogReader, DamageInTheMiddleIsReportedWithItsOffsetAndTheRestIsRead) {
@@ -225,34 +226,26 @@ TEST(ReplayExtract, TimeWindowKeepsOnlyWhatFallsInside) {
   EXPECT_TRUE(d.warnings.empty()) << all_warnings(d);
 }
 
-TEST(ReplayExtract, MaxPointsDecimatesEvenlyKeepingBothEnds) {
+TEST(ReplayExtract, MaxPointsThinsTracksWithoutMovingThem) {
   RunFixture f;
   ReplayOptions opt;
+  opt.max_points = 1'000'000;
+  opt.tolerance_m = -1;  // keep every pose
+  const ReplayData full = extract_replay(f.dir, opt);
+  ASSERT_EQ(full.tracks[0].poses.size(), size_t{RunFixture::kNav});
   opt.max_points = 50;
+  opt.tolerance_m = 0.01;
   const ReplayData d = extract_replay(f.dir, opt);
-  for (const auto& t : d.tracks) {
+  ASSERT_EQ(d.tracks.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const Track& t = d.tracks[k];
     EXPECT_EQ(t.samples_read, size_t{RunFixture::kNav});
     ASSERT_LE(t.poses.size(), 50u);
-    EXPECT_GE(t.poses.size(), 45u);
+    ASSERT_GE(t.poses.size(), 2u);
     EXPECT_DOUBLE_EQ(t.poses.front().t, 0);
     EXPECT_NEAR(t.poses.back().t, 100, 1e-9);
-    for (size_t i = 1; i < t.poses.size(); ++i) {
-      EXPECT_GT(t.poses[i].t, t.poses[i - 1].t);
-      EXPECT_LE(t.poses[i].t - t.poses[i - 1].t, 2 * 100.0 / 49 + 0.1);
-    }
+    EXPECT_LT(interpolation_error(full.tracks[k].poses, t.poses), 0.01);
   }
-}
-
-TEST(ReplayDecimate, ShortTracksAreUntouchedAndTwoPointsAreEnds) {
-  std::vector<Pose> poses;
-  for (int i = 0; i < 10; ++i) poses.push_back({static_cast<double>(i), static_cast<double>(i), 0, 0, 0});
-  EXPECT_EQ(decimate(poses, 10).size(), 10u);
-  const auto two = decimate(poses, 2);
-  ASSERT_EQ(two.size(), 2u);
-  EXPECT_DOUBLE_EQ(two[0].t, 0);
-  EXPECT_DOUBLE_EQ(two[1].t, 9);
-  EXPECT_TRUE(decimate({}, 5).empty());
-  EXPECT_THROW(decimate(poses, 1), std::invalid_argument);
 }
 
 TEST(ReplayExtract, NotARunDirectoryIsAnError) {

@@ -40,9 +40,10 @@ TEST(ReplayHtml, PageIsSelfContainedAndCarriesTheRun) {
   EXPECT_EQ(j["mission"], "replay_fixture");
   ASSERT_EQ(j["vessels"].size(), 2u);
   EXPECT_EQ(j["vessels"][0]["name"], "ann");
-  EXPECT_EQ(j["vessels"][0]["t"].size(), size_t{RunFixture::kNav});
+  EXPECT_EQ(j["vessels"][0]["samples_read"], RunFixture::kNav);
+  EXPECT_EQ(j["vessels"][0]["t"].size(), d.tracks[0].poses.size());
   EXPECT_DOUBLE_EQ(j["vessels"][0]["x"].back().get<double>(), 100);
-  EXPECT_DOUBLE_EQ(j["vessels"][1]["h"][10].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(j["vessels"][1]["h"].back().get<double>(), 0);
   EXPECT_EQ(j["vessels"][0]["colour"], track_colour(0));
   EXPECT_EQ(j["vessels"][1]["colour"], track_colour(1));
   ASSERT_EQ(j["encounters"].size(), 3u);
