@@ -9,8 +9,6 @@
 namespace forehand::replay {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // 10 Hz poses of a vessel moving with velocity (vx, vy) from the last pose for `seconds`.
 void sail(std::vector<Pose>& p, double seconds, double vx, double vy) {
   Pose q = p.empty() ? Pose{} : p.back();
@@ -104,7 +102,6 @@ TEST(ReplayDecimate, ShortTracksAreUntouchedAndABudgetBelowTwoIsRejected) {
   EXPECT_EQ(decimate({p[0]}, 2).size(), 1u);
   EXPECT_TRUE(decimate({}, 5).empty());
   EXPECT_THROW(decimate(p, 1), std::invalid_argument);
-  (void)kPi;
 }
 
 }  // namespace
