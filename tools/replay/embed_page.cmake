@@ -12,5 +12,5 @@ file(WRITE "${OUT}.tmp"
   "namespace forehand::replay {\n"
   "const char* const kReplayPage = R\"FHPAGE(${text})FHPAGE\";\n"
   "}  // namespace forehand::replay\n")
-file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${OUT}.tmp" "${OUT}")
 file(REMOVE "${OUT}.tmp")
