@@ -8,7 +8,8 @@
 // the whole event inside the file) before handing it to lcm::LogFile, and stops at the first
 // bad event, so a caller keeps exactly the events before the damage and can say where it is.
 // (lcm::LogFile also refuses an intact event followed by garbage; the reader reads that one
-// event itself, so it is kept too.)
+// event itself, so it is kept too.) A caller that wants everything readable (the replay) calls
+// resync() after the damage to go on at the next intact event.
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -45,8 +46,15 @@ class LogReader {
   /// the first damage (then damage() says where). Bytes appended after opening are not read.
   const lcm::LogEvent* next();
 
-  /// Set once next() has stopped at a damaged event.
+  /// After next() stopped at damage: finds the next intact event after it (a sync word whose
+  /// framing holds and that is followed by another sync word or the end of the file) and lets
+  /// next() go on from there. False when there is none (or no damage). damage() stays the first.
+  bool resync();
+
+  /// Set once next() has stopped at a damaged event (the first one, when resync() went past it).
   const std::optional<LogDamage>& damage() const { return damage_; }
+  /// Bytes resync() skipped over in all.
+  int64_t skipped_bytes() const { return skipped_bytes_; }
   /// Intact events returned so far.
   int64_t events() const { return events_; }
   /// Byte offset where the event last returned by next() starts.
@@ -57,16 +65,20 @@ class LogReader {
 
   /// False when nothing usable is in the file: it could not be opened, or its very first event
   /// is already damaged (not an LCM log). An empty file is readable (no events).
-  bool readable() const { return is_open() && !(damage_ && damage_->event_index == 0); }
+  bool readable() const { return is_open() && !(damage_ && damage_->event_index == 0 && events_ == 0); }
 
   /// One line for the user: "<path>: <reason> at byte N (event K; last good event at log time
-  /// T s); the K events before it are used". Empty when the log is intact.
+  /// T s); the K events before it are used" (after resync(): "N bytes skipped; the E events
+  /// before and after the damage are used"). Empty when the log is intact.
   std::string damage_warning() const;
   /// One line explaining why the file is not readable() (missing, not an LCM log, ...).
   std::string unreadable_reason() const;
 
  private:
   const lcm::LogEvent* fail(std::string reason);  // records the damage; returns nullptr
+  // The framing of the event at `at`, where the FILE stands (and is put back): its whole length,
+  // or nullopt with why not in `why`.
+  std::optional<int64_t> framed(int64_t at, unsigned char* header, std::string& why);
   // Reads the event at `at` (framing already checked) without lcm::LogFile.
   const lcm::LogEvent* read_here(int64_t at, const unsigned char* header, int32_t channel_len, int32_t data_len);
 
@@ -79,6 +91,10 @@ class LogReader {
   int64_t last_offset_ = 0;
   std::optional<int64_t> last_utime_;
   std::optional<LogDamage> damage_;
+  bool stopped_ = false;    // at damage, until resync()
+  bool exhausted_ = false;  // resync() found nothing more
+  int64_t resyncs_ = 0;     // times resync() went on past damage
+  int64_t skipped_bytes_ = 0;
   lcm::LogEvent own_event_{};  // an event read by read_here, and its data
   std::vector<uint8_t> own_data_;
 };

@@ -1,6 +1,5 @@
 #include "tools/replay/replay_data.hpp"
 
-#include <fhmsg/encounter_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 #include <fhmsg/visual_t.hpp>
@@ -13,7 +12,7 @@
 #include <set>
 
 #include "mission/mission.hpp"
-#include "tools/replay/log_reader.hpp"
+#include "tools/logs/log_reader.hpp"
 
 namespace forehand::replay {
 
@@ -29,11 +28,6 @@ struct Window {
   double from = -INFINITY, to = INFINITY;
   bool contains(double t) const { return t >= from && t <= to; }
 };
-
-template <class T>
-bool decode(const lcm::LogEvent& ev, T& out) {
-  return out.decode(ev.data, 0, ev.datalen) == ev.datalen;
-}
 
 double seconds(int64_t utime) { return static_cast<double>(utime) * 1e-6; }
 
@@ -129,18 +123,33 @@ std::string read_host(const fs::path& summary, ReplayData& d) {
   return j.contains("host") && j["host"].is_string() ? j["host"].get<std::string>() : "";
 }
 
-void warn_log(ReplayData& d, const fs::path& path, const LogReadResult& r, const std::string& consequence) {
-  if (!r.problem.empty()) d.warnings.push_back(path.string() + ": " + r.problem + consequence);
+// Streams every event of a log to `on_event`, going on past damage (the replay draws all it can),
+// and adds one warning for what was wrong (naming the file).
+template <class OnEvent>
+void read_whole_log(const fs::path& path, ReplayData& d, const std::string& if_unopened, OnEvent on_event) {
+  tools::LogReader log(path);
+  if (!log.is_open()) {
+    d.warnings.push_back(log.unreadable_reason() + if_unopened);
+    return;
+  }
+  do {
+    while (const lcm::LogEvent* ev = log.next()) on_event(*ev);
+  } while (log.resync());
+  if (!log.readable()) {
+    d.warnings.push_back(log.unreadable_reason());
+  } else if (log.damage()) {
+    d.warnings.push_back(log.damage_warning());
+  }
 }
 
 // NAV of one vessel, and any polygon it drew, from its own log. Returns how many NAV messages
 // of the vessel the log holds, inside the window or not.
 int64_t read_vessel_log(const fs::path& path, const Window& w, Track& track, PolygonSet& polygons, ReplayData& d) {
   int64_t garbled = 0, seen = 0;
-  const LogReadResult r = read_log(path, [&](const lcm::LogEvent& ev) {
+  read_whole_log(path, d, "", [&](const lcm::LogEvent& ev) {
     if (ev.channel == "NAV") {
       fhmsg::nav_t n;
-      if (!decode(ev, n)) {
+      if (!tools::decode_event(ev, n)) {
         ++garbled;
         return;
       }
@@ -151,14 +160,13 @@ int64_t read_vessel_log(const fs::path& path, const Window& w, Track& track, Pol
       track.poses.push_back({t, n.x, n.y, n.heading, n.speed});
     } else if (ev.channel == "VISUAL") {
       fhmsg::visual_t v;
-      if (!decode(ev, v) || v.kind != "polygon" || !v.active) return;
+      if (!tools::decode_event(ev, v) || v.kind != "polygon" || !v.active) return;
       Polygon p{v.label, "VISUAL " + v.vessel + "/" + v.source, {}};
       const size_t n = std::min({static_cast<size_t>(std::max(0, v.n)), v.xs.size(), v.ys.size()});
       for (size_t i = 0; i < n; ++i) p.points.emplace_back(v.xs[i], v.ys[i]);
       polygons.add(std::move(p));
     }
   });
-  warn_log(d, path, r, "");
   if (garbled) d.warnings.push_back(path.string() + ": " + std::to_string(garbled) + " NAV message(s) could not be decoded (skipped)");
   if (seen) track.source = "NAV";
   return seen;
@@ -168,17 +176,13 @@ int64_t read_vessel_log(const fs::path& path, const Window& w, Track& track, Pol
 void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::string, std::vector<Pose>>& need_reports,
                         bool add_unknown, ReplayData& d) {
   int64_t garbled = 0;
-  const LogReadResult r = read_log(path, [&](const lcm::LogEvent& ev) {
+  tools::encounters::LoggedEvents logged;  // the same reading of ENCOUNTER as forehand encounters
+  read_whole_log(path, d, "; no encounters shown", [&](const lcm::LogEvent& ev) {
     if (ev.channel == "ENCOUNTER") {
-      fhmsg::encounter_t e;
-      if (!decode(ev, e)) {
-        ++garbled;
-        return;
-      }
-      if (w.contains(seconds(e.utime))) d.encounters.push_back({seconds(e.utime), e.a, e.b, e.cpa, e.event_class, e.x, e.y});
+      logged.add(ev);
     } else if (ev.channel == "NODE_REPORT") {
       fhmsg::node_report_t n;
-      if (!decode(ev, n)) {
+      if (!tools::decode_event(ev, n)) {
         ++garbled;
         return;
       }
@@ -195,11 +199,9 @@ void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::str
       if (w.contains(t)) it->second.push_back({t, n.x, n.y, n.heading, n.speed});
     }
   });
-  if (!r.opened) {
-    d.warnings.push_back(path.string() + ": " + r.problem + "; no encounters shown");
-  } else {
-    warn_log(d, path, r, "");
-  }
+  for (auto& e : logged.events())
+    if (w.contains(e.t)) d.encounters.push_back(std::move(e));
+  garbled += logged.bad_messages();
   if (garbled) d.warnings.push_back(path.string() + ": " + std::to_string(garbled) + " message(s) could not be decoded (skipped)");
 }
 
@@ -266,7 +268,6 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
     lo = std::min(lo, t.poses.front().t);
     hi = std::max(hi, t.poses.back().t);
   }
-  std::stable_sort(d.encounters.begin(), d.encounters.end(), [](const Encounter& a, const Encounter& b) { return a.t < b.t; });
   for (const auto& e : d.encounters) {
     lo = std::min(lo, e.t);
     hi = std::max(hi, e.t);

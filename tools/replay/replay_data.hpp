@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/encounters/encounter_events.hpp"
 #include "tools/replay/decimate.hpp"
 
 namespace forehand::replay {
@@ -21,14 +22,8 @@ struct Track {
   std::vector<Pose> poses;  // in time order, thinned by decimate()
 };
 
-/// One ENCOUNTER event of the shoreside's collision detector.
-struct Encounter {
-  double t = 0;  // mission time of the CPA, s
-  std::string a, b;
-  double cpa = 0;             // m
-  std::string event_class;    // "encounter" | "near_miss" | "collision"
-  double x = 0, y = 0;        // midpoint of the pair at CPA
-};
+/// One ENCOUNTER event of the shoreside's collision detector, as `forehand encounters` reads it.
+using Encounter = tools::encounters::EventRow;
 
 /// A polygon to draw, e.g. the DensityCount behavior's traffic lane.
 struct Polygon {

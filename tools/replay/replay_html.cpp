@@ -56,7 +56,7 @@ nlohmann::json to_page_json(const ReplayData& d) {
   j["vessels"] = vessels;
   json encounters = json::array();
   for (const Encounter& e : d.encounters) {
-    encounters.push_back({{"t", round_to(e.t, 0.01)}, {"a", e.a}, {"b", e.b}, {"cpa", round_to(e.cpa, 0.01)},
+    encounters.push_back({{"t", round_to(e.t, 0.01)}, {"a", e.a}, {"b", e.b}, {"cpa", round_to(e.cpa_m, 0.01)},
                           {"class", e.event_class}, {"x", round_to(e.x, 0.01)}, {"y", round_to(e.y, 0.01)}});
   }
   j["encounters"] = encounters;

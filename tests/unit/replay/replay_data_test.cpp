@@ -6,7 +6,6 @@
 #include <fstream>
 #include <random>
 
-#include "tools/replay/log_reader.hpp"
 #include "unit/replay/replay_fixture.hpp"
 
 namespace forehand::replay {
@@ -70,7 +69,7 @@ TEST(ReplayExtract, EncountersKeepClassCpaPlaceAndTime) {
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(d.encounters[i].event_class, classes[i]);
     EXPECT_DOUBLE_EQ(d.encounters[i].t, times[i]);
-    EXPECT_DOUBLE_EQ(d.encounters[i].cpa, cpas[i]);
+    EXPECT_DOUBLE_EQ(d.encounters[i].cpa_m, cpas[i]);
     EXPECT_DOUBLE_EQ(d.encounters[i].x, xs[i]);
     EXPECT_EQ(d.encounters[i].a, "ann");
     EXPECT_EQ(d.encounters[i].b, "bob");
@@ -154,7 +153,7 @@ TEST(ReplayExtract, TruncatedVesselLogKeepsWhatCameBefore) {
   EXPECT_EQ(ann.source, "NAV");
   EXPECT_GT(ann.samples_read, size_t{RunFixture::kNav} / 3);
   EXPECT_LT(ann.samples_read, size_t{RunFixture::kNav} * 2 / 3);
-  EXPECT_TRUE(any_warning(d, "ann.lcmlog", "truncated or corrupt at byte")) << all_warnings(d);
+  EXPECT_TRUE(any_warning(d, "ann.lcmlog", "cut short: ")) << all_warnings(d);
   EXPECT_EQ(d.tracks[1].samples_read, size_t{RunFixture::kNav});
 }
 
@@ -171,7 +170,7 @@ TEST(ReplayExtract, GarbageVesselLogIsReportedAndReplacedByReports) {
   EXPECT_EQ(d.tracks[0].samples_read, size_t{RunFixture::kNav});
 }
 
-TEST(ReplayLogReader, DamageInTheMiddleIsReportedWithItsOffsetAndTheRestIsRead) {
+TEST(ReplayExtract, DamageInTheMiddleOfAVesselLogLosesOnlyTheDamagedEvent) {
   RunFixture f;
   const fs::path p = f.log("bob");
   std::string bytes;
@@ -179,32 +178,19 @@ TEST(ReplayLogReader, DamageInTheMiddleIsReportedWithItsOffsetAndTheRestIsRead) 
     std::ifstream in(p, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  const LogReadResult clean = read_log(p, [](const lcm::LogEvent&) {});
-  ASSERT_TRUE(clean.problem.empty()) << clean.problem;
-  ASSERT_EQ(clean.events, RunFixture::kNav);
-  // Overwrite the start of event 500. The LCM reader drops it and the event before it (whose
-  // end is no longer followed by a sync word); read_log resyncs and reads every event after.
+  // Overwrite the sync word of event 500 (every event of the fixture's log has the same size):
+  // the shared reader keeps the 500 before it, skips it and goes on with the 500 after it.
   const size_t event_size = bytes.size() / RunFixture::kNav;
-  const size_t at = event_size * 500 + 2;
-  for (size_t i = 0; i < 10; ++i) bytes[at + i] = static_cast<char>(0xA5);
+  ASSERT_EQ(event_size * RunFixture::kNav, bytes.size());
+  const size_t at = event_size * 500;
+  for (size_t i = 0; i < 10; ++i) bytes[at + 2 + i] = static_cast<char>(0xA5);
   std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
-  int64_t seen = 0;
-  const LogReadResult r = read_log(p, [&](const lcm::LogEvent&) { ++seen; });
-  EXPECT_TRUE(r.opened);
-  EXPECT_EQ(r.events, seen);
-  EXPECT_GE(r.events, RunFixture::kNav - 2);
-  EXPECT_LE(r.events, RunFixture::kNav - 1);
-  const int64_t lost_from = static_cast<int64_t>(event_size) * (RunFixture::kNav - r.events == 2 ? 499 : 500);
-  EXPECT_NE(r.problem.find("corrupt"), std::string::npos) << r.problem;
-  EXPECT_NE(r.problem.find("at byte " + std::to_string(lost_from) + " "), std::string::npos) << r.problem;
-}
-
-TEST(ReplayLogReader, MissingFileDeliversNothing) {
-  int64_t seen = 0;
-  const LogReadResult r = read_log("/nonexistent/forehand/x.lcmlog", [&](const lcm::LogEvent&) { ++seen; });
-  EXPECT_FALSE(r.opened);
-  EXPECT_EQ(seen, 0);
-  EXPECT_EQ(r.problem, "missing");
+  const ReplayData d = extract_replay(f.dir, {});
+  EXPECT_EQ(d.tracks[1].source, "NAV");
+  EXPECT_EQ(d.tracks[1].samples_read, size_t{RunFixture::kNav - 1});
+  EXPECT_TRUE(any_warning(d, "bob.lcmlog", "at byte " + std::to_string(at) + " (event 500;")) << all_warnings(d);
+  EXPECT_TRUE(any_warning(d, "bob.lcmlog", std::to_string(event_size) + " damaged byte(s) skipped in 1 place(s)"))
+      << all_warnings(d);
 }
 
 TEST(ReplayExtract, TimeWindowKeepsOnlyWhatFallsInside) {

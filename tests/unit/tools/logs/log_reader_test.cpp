@@ -132,6 +132,58 @@ TEST(LogReader, GarbageInTheMiddleStopsThereInsteadOfBeingSkipped) {
   fs::remove(p);
 }
 
+TEST(LogReader, ResyncGoesOnAtTheNextIntactEventAfterGarbage) {
+  const auto p = scratch("resync_middle");
+  const auto offsets = write_log(p, 12);
+  overwrite(p, offsets[4], "XXXX");
+  // A sync word inside the damaged event whose framing does not hold is not taken for an event.
+  overwrite(p, offsets[4] + 8, "\xED\xA1\xDA\x01");
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 4);
+  ASSERT_TRUE(r.resync());
+  const lcm::LogEvent* ev = r.next();
+  ASSERT_NE(ev, nullptr);
+  EXPECT_EQ(ev->timestamp, 5000);
+  EXPECT_EQ(r.last_offset(), offsets[5]);
+  EXPECT_EQ(read_all(r), 6);
+  EXPECT_EQ(r.events(), 11);
+  EXPECT_FALSE(r.resync());
+  ASSERT_TRUE(r.damage());
+  EXPECT_EQ(r.damage()->offset, offsets[4]);
+  EXPECT_EQ(r.damage()->event_index, 4);
+  EXPECT_EQ(r.skipped_bytes(), offsets[5] - offsets[4]);
+  EXPECT_TRUE(r.readable());
+  EXPECT_NE(r.damage_warning().find(std::to_string(offsets[5] - offsets[4]) +
+                                    " damaged byte(s) skipped in 1 place(s); the 11 event(s) before and after"),
+            std::string::npos)
+      << r.damage_warning();
+  fs::remove(p);
+}
+
+TEST(LogReader, ResyncFindsNothingAfterATruncatedTail) {
+  const auto p = scratch("resync_tail");
+  const auto offsets = write_log(p, 6);
+  cut(p, offsets[5] + 10);
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 5);
+  EXPECT_FALSE(r.resync());
+  EXPECT_EQ(r.next(), nullptr);
+  EXPECT_EQ(r.skipped_bytes(), 10);
+  EXPECT_NE(r.damage_warning().find("the 5 event(s) before it are used"), std::string::npos) << r.damage_warning();
+  fs::remove(p);
+}
+
+TEST(LogReader, ResyncOnAnIntactLogDoesNothing) {
+  const auto p = scratch("resync_intact");
+  write_log(p, 3);
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 3);
+  EXPECT_FALSE(r.resync());
+  EXPECT_FALSE(r.damage());
+  EXPECT_EQ(r.skipped_bytes(), 0);
+  fs::remove(p);
+}
+
 TEST(LogReader, AnImpossibleChannelLengthIsDamage) {
   const auto p = scratch("channel_length");
   const auto offsets = write_log(p, 6);
