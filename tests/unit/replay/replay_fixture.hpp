@@ -8,7 +8,6 @@
 #include <fhmsg/node_report_t.hpp>
 #include <fhmsg/visual_t.hpp>
 #include <gtest/gtest.h>
-#include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -17,31 +16,13 @@
 
 #include <unistd.h>
 
+#include "unit/tools/logs/log_writer.hpp"
+
 namespace forehand::replay::testing {
 
 namespace fs = std::filesystem;
 
-class LogWriter {
- public:
-  explicit LogWriter(const fs::path& path) : log_(path.string(), "w") {}
-  template <class T>
-  void write(const std::string& channel, const T& msg) {
-    std::vector<uint8_t> buf(static_cast<size_t>(msg.getEncodedSize()));
-    msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
-    lcm::LogEvent ev;
-    ev.eventnum = n_++;
-    ev.timestamp = msg.utime;
-    ev.channel = channel;
-    ev.datalen = static_cast<int32_t>(buf.size());
-    ev.data = buf.data();
-    log_.writeEvent(&ev);
-  }
-  bool good() const { return log_.good(); }
-
- private:
-  lcm::LogFile log_;
-  int64_t n_ = 0;
-};
+using tools::test_logs::LogWriter;
 
 inline int64_t utime(double t) { return static_cast<int64_t>(t * 1e6 + 0.5); }
 

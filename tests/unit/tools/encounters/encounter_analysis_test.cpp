@@ -5,7 +5,6 @@
 #include <fhmsg/encounter_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 #include <gtest/gtest.h>
-#include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "tools/encounters/encounter_report.hpp"
+#include "unit/tools/logs/log_writer.hpp"
 
 namespace forehand::tools::encounters {
 namespace {
@@ -25,28 +25,7 @@ fs::path scratch(const std::string& name) {
   return fs::path(::testing::TempDir()) / ("forehand_encounters_" + std::to_string(::getpid()) + "_" + name);
 }
 
-// An LCM log written event by event with the real encoders.
-class LogWriter {
- public:
-  explicit LogWriter(const fs::path& p) : log_(p.string(), "w") { EXPECT_TRUE(log_.good()); }
-  template <class T>
-  void write(const std::string& channel, int64_t utime, const T& msg) {
-    std::vector<uint8_t> buf(static_cast<size_t>(msg.getEncodedSize()));
-    msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
-    write_raw(channel, utime, buf);
-  }
-  void write_raw(const std::string& channel, int64_t utime, std::vector<uint8_t> buf) {
-    lcm::LogEvent ev;
-    ev.timestamp = utime;
-    ev.channel = channel;
-    ev.datalen = static_cast<int32_t>(buf.size());
-    ev.data = buf.data();
-    EXPECT_EQ(log_.writeEvent(&ev), 0);
-  }
-
- private:
-  lcm::LogFile log_;
-};
+using test_logs::LogWriter;
 
 fhmsg::encounter_t encounter(double t, const std::string& a, const std::string& b, double cpa, const std::string& cls) {
   fhmsg::encounter_t e{};
