@@ -1,7 +1,7 @@
 # forehand_core: math and configuration, free of any transport (no LCM, no DDS).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
   geom/*.cpp marine/*.cpp ivp/*.cpp mission/*.cpp clock/*.cpp waypoint/*.cpp util/*.cpp
-  fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp)
+  fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp stats/*.cpp)
 add_library(forehand_core STATIC ${CORE_SOURCES})
 target_include_directories(forehand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forehand_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
