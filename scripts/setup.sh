@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config liblcm-dev liblcm-bin libeigen3-dev cyclonedds-dev cyclonedds-tools
-          libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev iproute2 python3 time)
+          libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev iproute2 python3 python3-yaml time)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -9,6 +9,7 @@ void add_run(CLI::App& app, int& exit_code);
 void add_launch(CLI::App& app, int& exit_code);
 void add_vessel_commands(CLI::App& app, int& exit_code);
 void add_status(CLI::App& app, int& exit_code);
+void add_batch(CLI::App& app, int& exit_code);
 
 /// Exit codes shared by every subcommand.
 inline constexpr int kOk = 0;

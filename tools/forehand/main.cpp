@@ -1,4 +1,4 @@
-// forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop.
+// forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop, status, batch.
 #include <iostream>
 
 #include "host/allocator.hpp"
@@ -14,12 +14,14 @@ int main(int argc, char** argv) {
       "  forehand launch missions/alpha.yaml --warp 10          # real processes over LCM udpm\n"
       "  forehand deploy --vessel all missions/alpha.yaml       # command a launched mission\n"
       "  forehand status missions/fleet/five.yaml --watch       # every vessel and app of a launched mission\n"
+      "  forehand batch missions/experiments/batch6.yaml -j 2   # an experiment's runs, with statistics\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
   int exit_code = forehand::cli::kOk;
   forehand::cli::add_run(app, exit_code);
   forehand::cli::add_launch(app, exit_code);
   forehand::cli::add_vessel_commands(app, exit_code);
   forehand::cli::add_status(app, exit_code);
+  forehand::cli::add_batch(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

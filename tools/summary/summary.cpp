@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace forehand::tools {
 
@@ -26,6 +27,8 @@ struct VesselTally {
   fhmsg::helm_state_t helm;
   bool have_helm = false;
   std::string last_mode;
+  int32_t captured = 0;               // waypoints_captured seen so far
+  std::vector<double> capture_times;  // mission seconds of each capture
   nlohmann::json modes = nlohmann::json::array();
   int64_t events = 0;
   // Other vessels' reports that reached this vessel (through shoreside comms): how many, and the
@@ -71,6 +74,7 @@ void tally_log(const std::filesystem::path& path, const std::string& vessel, Ves
       if (!decode(ev, h)) continue;
       t.helm = h;
       t.have_helm = true;
+      for (; t.captured < h.waypoints_captured; ++t.captured) t.capture_times.push_back(static_cast<double>(h.utime) * 1e-6);
       const std::string mode = h.state == "DRIVE" ? h.mode : h.state;
       if (mode != t.last_mode) {
         t.modes.push_back({std::round(static_cast<double>(h.utime) / 1e4) / 100.0, mode});
@@ -161,6 +165,11 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
     j["mean_speed_mps"] = t.nav_count ? t.speed_sum / static_cast<double>(t.nav_count) : 0.0;
     j["final"] = {{"x", t.final.x}, {"y", t.final.y}, {"heading", t.final.heading}, {"speed", t.final.speed}};
     j["final_mode"] = t.last_mode;
+    // Each capture ends a leg; the first leg starts at mission start (vessels start at a leg end),
+    // so the mean leg time is the time of the last capture over the number of captures.
+    j["capture_times_s"] = t.capture_times;
+    j["mean_leg_time_s"] = t.capture_times.empty() ? nlohmann::json(nullptr)
+                                                   : nlohmann::json(t.capture_times.back() / static_cast<double>(t.capture_times.size()));
     j["modes"] = t.modes;
     j["nav_samples"] = t.nav_count;
     j["log_events"] = t.events;

@@ -1,0 +1,42 @@
+# Thesis batch 3: as batch 2 with comms range 500 and DensityCount pwt 250. The thesis compared it with
+# batch 2's control runs: the control group here is batch 2's control (its mission, comms 120, and
+# seed 2, so the same draws and the same rows as batch 2's control group).
+# Run i of every group draws the same values (common random numbers); see missions/experiments/README.md.
+#   forehand batch missions/experiments/batch3.yaml --jobs 2
+mission: ../thesis/batch3.yaml
+seed: 2
+ownship: nelson
+control: control
+draws:
+  # nelson: one transit speed for the whole run, used by its waypoint behavior and as the
+  # DensityCount behavior's planned transit speed (removed with the behavior in the control group).
+  nelson_speed:
+    uniform: [1, 5]
+    round: 0.1
+    at: [vessels.nelson.helm.behaviors.waypt_shuttle.speed, vessels.nelson.helm.behaviors.density_count.transit_speed]
+  nelson_heading: {uniform: [80, 100], round: 1, at: vessels.nelson.start.heading}
+  # Each contact: start drawn in a 20 x 20 m box (its start position and the waypoint it returns
+  # to), destination in the box at the other end of the lane, outbound speed U(1, 5).
+  abe_start_x: {uniform: [60, 80], round: 0.1, at: [vessels.abe.start.x, vessels.abe.helm.behaviors.waypt_shuttle.points.1.0]}
+  abe_start_y: {uniform: [70, 90], round: 0.1, at: [vessels.abe.start.y, vessels.abe.helm.behaviors.waypt_shuttle.points.1.1]}
+  abe_dest_x: {uniform: [60, 80], round: 0.1, at: vessels.abe.helm.behaviors.waypt_shuttle.points.0.0}
+  abe_dest_y: {uniform: [-290, -270], round: 0.1, at: vessels.abe.helm.behaviors.waypt_shuttle.points.0.1}
+  abe_speed: {uniform: [1, 5], round: 0.1, at: vessels.abe.helm.behaviors.waypt_shuttle.speed}
+  ben_start_x: {uniform: [90, 110], round: 0.1, at: [vessels.ben.start.x, vessels.ben.helm.behaviors.waypt_shuttle.points.1.0]}
+  ben_start_y: {uniform: [70, 90], round: 0.1, at: [vessels.ben.start.y, vessels.ben.helm.behaviors.waypt_shuttle.points.1.1]}
+  ben_dest_x: {uniform: [90, 110], round: 0.1, at: vessels.ben.helm.behaviors.waypt_shuttle.points.0.0}
+  ben_dest_y: {uniform: [-290, -270], round: 0.1, at: vessels.ben.helm.behaviors.waypt_shuttle.points.0.1}
+  ben_speed: {uniform: [1, 5], round: 0.1, at: vessels.ben.helm.behaviors.waypt_shuttle.speed}
+  cal_start_x: {uniform: [60, 80], round: 0.1, at: [vessels.cal.start.x, vessels.cal.helm.behaviors.waypt_shuttle.points.1.0]}
+  cal_start_y: {uniform: [-270, -250], round: 0.1, at: [vessels.cal.start.y, vessels.cal.helm.behaviors.waypt_shuttle.points.1.1]}
+  cal_dest_x: {uniform: [60, 80], round: 0.1, at: vessels.cal.helm.behaviors.waypt_shuttle.points.0.0}
+  cal_dest_y: {uniform: [70, 90], round: 0.1, at: vessels.cal.helm.behaviors.waypt_shuttle.points.0.1}
+  cal_speed: {uniform: [1, 5], round: 0.1, at: vessels.cal.helm.behaviors.waypt_shuttle.speed}
+  deb_start_x: {uniform: [90, 110], round: 0.1, at: [vessels.deb.start.x, vessels.deb.helm.behaviors.waypt_shuttle.points.1.0]}
+  deb_start_y: {uniform: [-270, -250], round: 0.1, at: [vessels.deb.start.y, vessels.deb.helm.behaviors.waypt_shuttle.points.1.1]}
+  deb_dest_x: {uniform: [90, 110], round: 0.1, at: vessels.deb.helm.behaviors.waypt_shuttle.points.0.0}
+  deb_dest_y: {uniform: [70, 90], round: 0.1, at: vessels.deb.helm.behaviors.waypt_shuttle.points.0.1}
+  deb_speed: {uniform: [1, 5], round: 0.1, at: vessels.deb.helm.behaviors.waypt_shuttle.speed}
+groups:
+  control: {runs: 20, mission: ../thesis/batch2.yaml, unset: [vessels.nelson.helm.behaviors.density_count]}
+  density: {runs: 20}

@@ -1,0 +1,97 @@
+# Thesis batch 5 (MISSION.md "Batches"), base mission of missions/experiments/batch5.yaml.
+# Longer legs (x -200 <-> 370).
+# nelson shuttles along y = -75 between x = -200 and 370 at one transit speed; abe, ben, cal and
+# deb shuttle north-south through the lane x 60..110, y -270..90. Run length 11000 s, collision
+# ranges 70 / 15 / 5, comms range 500, density range_limit 70, DensityCount pwt 200,
+# transition_distance 70, transition_period 120.
+# The experiment file draws every random value (speeds, start heading, start and destination
+# boxes); the values here are representative fixed draws so the mission also runs on its own.
+# The control group removes the DensityCount behavior (the density app keeps running).
+# AvdColregs of this batch, to add when the behavior lands: pwt 300, completed 70, max_util_cpa 30, min_util_cpa 10, pwt_inner 20, pwt_outer 60 (all vessels, only toward ownship).
+# Not yet modelled: the contacts' 1.3 m/s return leg (they shuttle at their outbound speed).
+#   forehand run missions/thesis/batch5.yaml
+name: batch5
+id: batch5
+duration: 11000
+seed: 5
+warp: 15
+shoreside_port: 7600
+shoreside:
+  comms: {comms_range: 500, critical_range: 30, stale_time: 5}
+  collisions: {encounter_range: 70, near_miss_range: 15, collision_range: 5, ignore_groups: contacts}
+
+vessels:
+  - name: nelson
+    type: kayak
+    group: own
+    port: 7601
+    start: {x: -200, y: -75, heading: 93, speed: 0}
+    sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
+    pid: {rate: 10, yaw_pid_kp: 0.4, yaw_pid_kd: 0.1, yaw_pid_ki: 0, yaw_pid_integral_limit: 0.07,
+          maxrudder: 100, maxthrust: 100, speed_factor: 20}
+    density: {rate: 2, method: stepped, step_size: 1, max_speed: 5, range_limit: 70, contact_max_age: 30}
+    helm:
+      rate: 4
+      start_deployed: true
+      domain: {course_min: 0, course_max: 359, course_step: 1, speed_min: 0, speed_max: 5, speed_step: 0.2}
+      behaviors:
+        - {type: waypoint, name: waypt_shuttle, mode: SURVEYING, points: [[370, -75], [-200, -75]], speed: 2.3,
+           capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true, repeat: forever}
+        - {type: density_count, name: density_count, pwt: 200, polygon: "60,90:110,90:110,-270:60,-270",
+           transition_distance: 70, transition_period: 120, transit_speed: 2.3}
+  - name: abe
+    type: kayak
+    group: contacts
+    port: 7602
+    start: {x: 67, y: 80, heading: 180, speed: 0}
+    sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
+    pid: {rate: 10, yaw_pid_kp: 0.4, yaw_pid_kd: 0.1, yaw_pid_ki: 0, yaw_pid_integral_limit: 0.07,
+          maxrudder: 100, maxthrust: 100, speed_factor: 20}
+    helm:
+      rate: 4
+      start_deployed: true
+      behaviors:
+        - {type: waypoint, name: waypt_shuttle, mode: SURVEYING, points: [[67, -280], [67, 80]], speed: 1.6,
+           capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true, repeat: forever}
+  - name: ben
+    type: kayak
+    group: contacts
+    port: 7603
+    start: {x: 97, y: 80, heading: 180, speed: 0}
+    sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
+    pid: {rate: 10, yaw_pid_kp: 0.4, yaw_pid_kd: 0.1, yaw_pid_ki: 0, yaw_pid_integral_limit: 0.07,
+          maxrudder: 100, maxthrust: 100, speed_factor: 20}
+    helm:
+      rate: 4
+      start_deployed: true
+      behaviors:
+        - {type: waypoint, name: waypt_shuttle, mode: SURVEYING, points: [[97, -280], [97, 80]], speed: 1.8,
+           capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true, repeat: forever}
+  - name: cal
+    type: kayak
+    group: contacts
+    port: 7604
+    start: {x: 61, y: -260, heading: 0, speed: 0}
+    sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
+    pid: {rate: 10, yaw_pid_kp: 0.4, yaw_pid_kd: 0.1, yaw_pid_ki: 0, yaw_pid_integral_limit: 0.07,
+          maxrudder: 100, maxthrust: 100, speed_factor: 20}
+    helm:
+      rate: 4
+      start_deployed: true
+      behaviors:
+        - {type: waypoint, name: waypt_shuttle, mode: SURVEYING, points: [[61, 80], [61, -260]], speed: 1.5,
+           capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true, repeat: forever}
+  - name: deb
+    type: kayak
+    group: contacts
+    port: 7605
+    start: {x: 91, y: -260, heading: 0, speed: 0}
+    sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
+    pid: {rate: 10, yaw_pid_kp: 0.4, yaw_pid_kd: 0.1, yaw_pid_ki: 0, yaw_pid_integral_limit: 0.07,
+          maxrudder: 100, maxthrust: 100, speed_factor: 20}
+    helm:
+      rate: 4
+      start_deployed: true
+      behaviors:
+        - {type: waypoint, name: waypt_shuttle, mode: SURVEYING, points: [[91, 80], [91, -260]], speed: 4.5,
+           capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true, repeat: forever}

@@ -1,0 +1,250 @@
+#include "tools/batch/batch_runner.hpp"
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "tools/batch/batch_summary.hpp"
+#include "tools/batch/run_row.hpp"
+#include "tools/batch/svg_plot.hpp"
+#include "tools/launcher/run_inprocess.hpp"
+
+namespace forehand::tools {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The finished row of a run, or null when the run is not finished (no row, or an unreadable one).
+nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
+  if (!fs::exists(row_file)) return nullptr;
+  try {
+    auto j = nlohmann::json::parse(read_file(row_file));
+    if (j.at("group") == r.group && j.at("index") == r.index && j.at("seed") == r.seed) return j;
+  } catch (const std::exception&) {
+  }
+  return nullptr;
+}
+
+// In the child: one run, start to row. Never returns.
+[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship) {
+  int rc = 1;
+  try {
+    fs::remove_all(dir);  // whatever a killed attempt left behind
+    RunDir d = create_run_dir(dir.string(), r.mission, "inprocess");
+    const int fd = ::open((dir / "run.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      ::close(fd);
+    }
+    InProcessOptions o;
+    o.progress = false;
+    const auto s = run_inprocess(r.mission, d, o);
+    write_file_atomically(dir / "row.json", make_row(r, s, ownship).dump(1) + "\n");
+    rc = 0;
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "forehand batch: run %s: %s\n", r.id().c_str(), ex.what());
+  }
+  std::fflush(nullptr);
+  ::_exit(rc);
+}
+
+std::string hms(double s) {
+  char b[32];
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600) std::snprintf(b, sizeof b, "%ldh%02ldm%02lds", t / 3600, t / 60 % 60, t % 60);
+  else if (t >= 60) std::snprintf(b, sizeof b, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(b, sizeof b, "%lds", t);
+  return b;
+}
+
+struct Perf {
+  double wall = 0, cpu = 0, sim = 0;
+  long max_rss_kib = 0;
+};
+
+class Progress {
+ public:
+  Progress(bool on, size_t total, size_t done) : on_(on), tty_(isatty(STDERR_FILENO)), total_(total), done0_(done), done_(done) {}
+  void finished() { ++done_; draw(true); }
+  void tick(size_t running) {
+    running_ = running;
+    draw(false);
+  }
+  void end() {
+    if (on_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  void draw(bool event) {
+    if (!on_ || (!tty_ && !event)) return;
+    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const size_t fresh = done_ - done0_;
+    std::string eta = "--";
+    if (fresh > 0) eta = hms(el / static_cast<double>(fresh) * static_cast<double>(total_ - done_));
+    constexpr int kWidth = 30;
+    const int filled = total_ ? static_cast<int>(kWidth * done_ / total_) : kWidth;
+    std::fprintf(stderr, "%s  [%s%s] %zu/%zu runs, %zu running, elapsed %s, ETA %s   %s", tty_ ? "\r" : "",
+                 std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(kWidth - filled), '.').c_str(),
+                 done_, total_, running_, hms(el).c_str(), eta.c_str(), tty_ ? "" : "\n");
+    std::fflush(stderr);
+  }
+  bool on_, tty_;
+  size_t total_, done0_, done_, running_ = 0;
+  Clock::time_point t0_ = Clock::now();
+};
+
+void check_out_dir(const fs::path& out, const Experiment& e) {
+  std::error_code ec;
+  fs::create_directories(out / "runs", ec);
+  if (ec) throw std::runtime_error("cannot create " + (out / "runs").string() + ": " + ec.message());
+  const std::string text = read_file(e.file);
+  const fs::path copy = out / "experiment.yaml";
+  if (fs::exists(copy)) {
+    if (read_file(copy) != text) {
+      throw std::runtime_error(out.string() + " holds the results of a different experiment file (" + copy.string() +
+                               " differs from " + e.file + "); choose another --out or remove it");
+    }
+  } else {
+    write_file_atomically(copy, text);
+  }
+}
+
+void write_outputs(const fs::path& out, const Experiment& e, const std::vector<nlohmann::json>& rows, const nlohmann::json& summary,
+                   const std::string& header) {
+  write_file_atomically(out / "runs.csv", rows_csv(rows, e));
+  write_file_atomically(out / "runs.json", nlohmann::json(rows).dump(1) + "\n");
+  write_file_atomically(out / "summary.json", summary.dump(1) + "\n");
+  write_file_atomically(out / "summary.md", summary_markdown(summary, header));
+  std::vector<PlotGroup> enc, cpa;
+  for (const auto& g : e.groups) {
+    enc.push_back({g.name, metric_values(rows, g.name, "encounters")});
+    PlotGroup c{g.name, {}};
+    for (const auto& r : rows)
+      if (r["group"] == g.name)
+        for (const auto& v : r["encounter_cpas_m"]) c.values.push_back(v.get<double>());
+    cpa.push_back(std::move(c));
+  }
+  write_file_atomically(out / "encounters.svg", box_strip_svg(e.name + ": encounters per run", "encounters", enc));
+  write_file_atomically(out / "encounter_cpa.svg", box_strip_svg(e.name + ": CPA of every encounter", "CPA (m)", cpa));
+}
+
+}  // namespace
+
+int run_batch(const Experiment& e, const BatchOptions& opt) {
+  const auto plan = plan_runs(e, opt.runs);
+  const std::string ownship = ownship_of(e, plan.front().mission);
+  const fs::path out = opt.out.empty() ? fs::path("batches") / e.name : fs::path(opt.out);
+  check_out_dir(out, e);
+
+  std::vector<nlohmann::json> rows(plan.size());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    rows[i] = finished_row(out / "runs" / plan[i].id() / "row.json", plan[i]);
+    if (rows[i].is_null()) todo.push_back(i);
+  }
+  const size_t already = plan.size() - todo.size();
+  std::fprintf(stderr, "forehand batch %s: %zu runs (%zu already finished), %d job%s, into %s\n", e.name.c_str(), plan.size(), already,
+               opt.jobs, opt.jobs == 1 ? "" : "s", out.string().c_str());
+
+  std::fflush(nullptr);  // children must not inherit unflushed output
+  Progress progress(opt.progress, plan.size(), already);
+  std::map<pid_t, std::pair<size_t, Clock::time_point>> running;
+  std::vector<Perf> perfs;
+  std::vector<std::string> failures;
+  size_t next = 0;
+  const auto t0 = Clock::now();
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && running.size() < static_cast<size_t>(opt.jobs)) {
+      const size_t i = todo[next++];
+      const fs::path dir = out / "runs" / plan[i].id();
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error("cannot fork a run: " + std::string(std::strerror(errno)));
+      if (pid == 0) run_child(plan[i], dir, ownship);
+      running[pid] = {i, Clock::now()};
+    }
+    int status = 0;
+    rusage ru{};
+    const pid_t pid = ::wait4(-1, &status, WNOHANG, &ru);
+    if (pid <= 0) {
+      progress.tick(running.size());
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      continue;
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const size_t i = it->second.first;
+    Perf p;
+    p.wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
+    running.erase(it);
+    p.cpu = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    p.max_rss_kib = ru.ru_maxrss;
+    p.sim = plan[i].mission.duration;
+    const fs::path dir = out / "runs" / plan[i].id();
+    rows[i] = finished_row(dir / "row.json", plan[i]);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !rows[i].is_null()) {
+      perfs.push_back(p);
+      write_file_atomically(dir / "perf.json", nlohmann::json{{"wall_s", p.wall}, {"cpu_s", p.cpu}, {"max_rss_kib", p.max_rss_kib}}.dump() + "\n");
+    } else {
+      const std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                                  : "exit code " + std::to_string(WEXITSTATUS(status));
+      failures.push_back(plan[i].id() + " failed (" + how + "); see " + (dir / "run.log").string());
+      rows[i] = nullptr;
+    }
+    progress.finished();
+  }
+  progress.end();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  std::vector<nlohmann::json> done;
+  for (const auto& r : rows)
+    if (!r.is_null()) done.push_back(r);
+  const auto summary = summarize_batch(done, e);
+  std::ostringstream header;
+  header << "# " << e.name << ": " << done.size() << " runs of " << e.file;
+  write_outputs(out, e, done, summary, header.str());
+  std::cout << summary_table(summary);
+
+  if (!perfs.empty()) {
+    double sim = 0, cpu = 0;
+    long peak = 0, sum_rss = 0;
+    for (const auto& p : perfs) {
+      sim += p.sim;
+      cpu += p.cpu;
+      peak = std::max(peak, p.max_rss_kib);
+      sum_rss += p.max_rss_kib;
+    }
+    std::printf("Throughput: %zu runs, %.0f simulated s in %.1f s wall with %d job%s: %.0f simulated s per wall s, "
+                "%.0f per CPU s (%.1f CPU s per run); peak RSS per job %.1f MiB (mean %.1f MiB)\n",
+                perfs.size(), sim, wall, opt.jobs, opt.jobs == 1 ? "" : "s", wall > 0 ? sim / wall : 0.0, cpu > 0 ? sim / cpu : 0.0,
+                cpu / static_cast<double>(perfs.size()), static_cast<double>(peak) / 1024,
+                static_cast<double>(sum_rss) / 1024 / static_cast<double>(perfs.size()));
+  }
+  std::printf("Results: %s (runs.csv, runs.json, summary.md, encounters.svg, encounter_cpa.svg)\n", out.string().c_str());
+  for (const auto& f : failures) std::fprintf(stderr, "forehand batch: %s\n", f.c_str());
+  if (!failures.empty()) std::fprintf(stderr, "forehand batch: %zu run(s) failed; run the same command again to retry them\n", failures.size());
+  return failures.empty() ? 0 : 1;
+}
+
+}  // namespace forehand::tools
