@@ -5,20 +5,22 @@
 source "$(dirname "$0")/lib.sh"
 EXP="$SRC/tests/integration/fixtures/batch_small.yaml"
 OUT="$WORK/b"
+count_rows() { { find "$OUT/runs" -name row.json 2> /dev/null || true; } | wc -l; }
+count_dirs() { { find "$OUT/runs" -mindepth 1 -maxdepth 1 -type d 2> /dev/null || true; } | wc -l; }
 setsid "$BIN/forehand" batch "$EXP" --jobs 1 --out "$OUT" -q > "$WORK/first.txt" 2>&1 &
 pid=$!
 # Wait (bounded, not timed) for one finished run and a second run directory in progress.
 for _ in $(seq 1200); do
-  finished=$(ls "$OUT"/runs/*/row.json 2> /dev/null | wc -l)
-  started=$(ls -d "$OUT"/runs/*/ 2> /dev/null | wc -l)
+  finished=$(count_rows)
+  started=$(count_dirs)
   [ "$finished" -ge 1 ] && [ "$started" -gt "$finished" ] && break
   kill -0 "$pid" 2> /dev/null || fail "the batch ended before it could be killed: $(cat "$WORK/first.txt")"
   sleep 0.1
 done
 kill -KILL -- "-$pid"
 wait "$pid" 2> /dev/null || true
-finished=$(ls "$OUT"/runs/*/row.json | wc -l)
-started=$(ls -d "$OUT"/runs/*/ | wc -l)
+finished=$(count_rows)
+started=$(count_dirs)
 [ "$finished" -ge 1 ] && [ "$finished" -lt 4 ] || fail "expected 1-3 finished runs at the kill, found $finished"
 [ "$started" -gt "$finished" ] || fail "no half-written run at the kill"
 [ ! -e "$OUT/runs.csv" ] || fail "runs.csv written by a killed batch"

@@ -83,6 +83,7 @@ Draw read_draw(const YAML::Node& n, const std::string& file, const std::string& 
   if (!n.IsMap()) r.fail(n, "", "expected a mapping", "uniform: [lo, hi] | integer: [lo, hi] | choice: [...], at: path(s)");
   Draw d;
   d.name = name;
+  for (const char* key : {"uniform", "integer", "choice", "at"}) r.child(key);  // claimed: allowed in errors
   r("round", d.round, "round a uniform draw to a multiple of this", Limits::at_least(0));
   for (const char* kind : {"uniform", "integer", "choice"}) {
     if (!r.has(kind)) continue;
@@ -116,12 +117,13 @@ Group read_group(const YAML::Node& n, const std::string& file, const std::string
   if (!r.has("runs")) r.fail(n, "runs", "missing: how many runs the group has", "a whole number >= 1");
   r("runs", g.runs, "runs of the group", Limits::at_least(1));
   r("mission", g.mission, "the group's base mission instead of the experiment's");
-  if (r.has("set")) {
-    const YAML::Node s = r.child("set");
+  const YAML::Node s = r.child("set");
+  const YAML::Node u = r.child("unset");  // claimed before any check, so errors list every allowed key
+  if (s) {
     if (!s.IsMap()) r.fail(s, "set", "expected a mapping of path: value", "dotted.mission.path: value lines");
     for (const auto& kv : s) g.set.emplace_back(kv.first.Scalar(), kv.second);
   }
-  if (r.has("unset")) g.unset = string_list(r, r.child("unset"), "unset");
+  if (u) g.unset = string_list(r, u, "unset");
   r.finish();
   bool valid = !name.empty();
   for (char c : name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
@@ -160,11 +162,11 @@ Experiment load_experiment(const std::string& path) {
   if (!top.has("mission")) top.fail(root, "mission", "missing: the base mission", "a mission file, relative to the experiment");
   top("mission", e.mission, "the base mission, relative to this file");
   top("seed", e.seed, "seed of every draw and run seed", Limits::at_least(0));
-  if (top.has("duration")) {
-    double d = 0;
-    top("duration", d, "mission seconds of every run", Limits::above(0));
-    e.duration = d;
-  }
+  double duration = 0;
+  top("duration", duration, "mission seconds of every run", Limits::above(0));
+  if (top.has("duration")) e.duration = duration;
+  top.child("draws");
+  top.child("groups");
   top("ownship", e.ownship, "the vessel whose transits are counted (default: the vessel of group own)");
   top("control", e.control, "the group every other is compared against (default: the first)");
   if (top.has("draws")) {
@@ -254,7 +256,14 @@ std::vector<PlannedRun> plan_runs(const Experiment& e, std::optional<int> max_ru
         vehicles::validate_vessels(r.mission);
         shoreside::validate_shoreside(r.mission);
       } catch (const ConfigError& ex) {
-        throw ConfigError(e.file + ": run " + r.id() + ": " + ex.what());
+        // The line number is of the changed document, not of the base file: leave it out.
+        std::string msg = ex.what();
+        if (msg.rfind(base_file + ":", 0) == 0) {
+          const size_t digits = base_file.size() + 1;
+          const size_t end = msg.find_first_not_of("0123456789", digits);
+          if (end != std::string::npos && end > digits && msg[end] == ':') msg = base_file + msg.substr(end);
+        }
+        throw ConfigError(e.file + ": run " + r.id() + ": " + msg);
       }
       runs.push_back(std::move(r));
     }
