@@ -43,9 +43,11 @@ ids = sorted((r["group"], int(r["index"])) for r in rows)
 assert ids == [("control", 0), ("control", 1), ("density", 0), ("density", 1)], ids
 assert len(json.load(open(sys.argv[1] + "/runs.json"))) == 4
 PY
-# The same results as a batch that was never interrupted.
-"$BIN/forehand" batch "$EXP" --jobs 2 --out "$WORK/fresh" -q > /dev/null 2>&1 || fail "fresh batch failed"
+# The same results as a batch that was never interrupted (and that drops its logs once summarised).
+"$BIN/forehand" batch "$EXP" --jobs 2 --drop-logs --out "$WORK/fresh" -q > /dev/null 2>&1 || fail "fresh batch failed"
 cmp "$OUT/runs.csv" "$WORK/fresh/runs.csv" || fail "the resumed batch's runs.csv differs from an uninterrupted one"
+[ -z "$(find "$WORK/fresh/runs" -name '*.lcmlog')" ] || fail "--drop-logs left logs behind"
+[ -s "$WORK/fresh/runs/density-1/summary.json" ] || fail "--drop-logs dropped the summary"
 # A third run of the command redoes nothing.
 "$BIN/forehand" batch "$EXP" --out "$OUT" -q > "$WORK/third.txt" 2> "$WORK/third.err" || fail "third run failed"
 grep -q "4 runs (4 already finished)" "$WORK/third.err" || fail "third run: $(cat "$WORK/third.err")"

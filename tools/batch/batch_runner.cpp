@@ -1,12 +1,14 @@
 #include "tools/batch/batch_runner.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
@@ -47,7 +49,10 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
 }
 
 // In the child: one run, start to row. Never returns.
-[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship) {
+[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, pid_t parent, bool drop_logs) {
+  // A run dies with the batch, so a resumed batch never races an orphan for the same directory.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
   int rc = 1;
   try {
     fs::remove_all(dir);  // whatever a killed attempt left behind
@@ -62,6 +67,7 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     o.progress = false;
     const auto s = run_inprocess(r.mission, d, o);
     write_file_atomically(dir / "row.json", make_row(r, s, ownship).dump(1) + "\n");
+    if (drop_logs) fs::remove_all(d.logs());  // after the row: a kill in between only leaves logs behind
     rc = 0;
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "forehand batch: run %s: %s\n", r.id().c_str(), ex.what());
@@ -179,9 +185,10 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
     while (next < todo.size() && running.size() < static_cast<size_t>(opt.jobs)) {
       const size_t i = todo[next++];
       const fs::path dir = out / "runs" / plan[i].id();
+      const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot fork a run: " + std::string(std::strerror(errno)));
-      if (pid == 0) run_child(plan[i], dir, ownship);
+      if (pid == 0) run_child(plan[i], dir, ownship, parent, opt.drop_logs);
       running[pid] = {i, Clock::now()};
     }
     int status = 0;

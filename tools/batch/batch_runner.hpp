@@ -4,7 +4,7 @@
 //
 // Layout of the output folder:
 //   experiment.yaml           the experiment file as first run here (a different one is refused)
-//   runs/<group>-<i>/         the run directory (logs/, mission.yaml, summary.json, run.log),
+//   runs/<group>-<i>/         the run directory (logs/ unless --drop-logs, mission.yaml, summary.json, run.log),
 //                             row.json (the result row, written atomically, last) and perf.json
 //   runs.csv, runs.json       every row, in experiment order
 //   summary.md, summary.json  statistics per metric and group
@@ -24,6 +24,7 @@ struct BatchOptions {
   int jobs = 1;
   std::string out;          // "" = batches/<experiment name>
   bool progress = true;
+  bool drop_logs = false;   // delete each run's LCM logs once its row is written (thesis batch 6: ~1.1 GB per run)
 };
 
 /// Runs the experiment and writes its outputs; prints the summary table and the throughput.

@@ -105,6 +105,9 @@ Draw read_draw(const YAML::Node& n, const std::string& file, const std::string& 
   if (!r.has("at")) r.fail(n, "at", "missing: where the value goes", "a dotted mission path or a list of them");
   d.at = string_list(r, r.child("at"), "at");
   r.finish();
+  bool valid = !name.empty();
+  for (char c : name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!valid) r.fail(n, "", "'" + name + "' is not a valid draw name", "letters, digits and '_' (it names a CSV column)");
   return d;
 }
 

@@ -83,7 +83,13 @@ nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& s, const st
 namespace {
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
-  if (v.is_string()) return v.get<std::string>();
+  if (v.is_string()) {  // RFC 4180 quoting when a chosen value holds a comma, quote or newline
+    const std::string t = v.get<std::string>();
+    if (t.find_first_of(",\"\n") == std::string::npos) return t;
+    std::string q = "\"";
+    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());

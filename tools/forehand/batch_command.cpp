@@ -12,6 +12,7 @@ struct BatchArgs {
   int jobs = 1;
   std::string out;
   bool quiet = false;
+  bool drop_logs = false;
 };
 }  // namespace
 
@@ -23,6 +24,8 @@ void add_batch(CLI::App& app, int& exit_code) {
   sub->add_option("-j,--jobs", a->jobs, "runs in parallel, each in its own process")->check(CLI::Range(1, 256));
   sub->add_option("--out", a->out, "output folder (default: batches/<experiment>); rerun with the same one to resume");
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  sub->add_flag("--drop-logs", a->drop_logs,
+                "delete each run's LCM logs once its result row is written (a thesis batch 6 run logs ~1.1 GB)");
   sub->footer(
       "Writes <out>/runs/<group>-<i>/ per run, runs.csv and runs.json (group, index, seed, every drawn value,\n"
       "every metric), summary.md (per metric and group: n, mean, sd, % change vs control, 95% CI of the\n"
@@ -45,6 +48,7 @@ void add_batch(CLI::App& app, int& exit_code) {
     o.jobs = a->jobs;
     o.out = a->out;
     o.progress = !a->quiet;
+    o.drop_logs = a->drop_logs;
     try {
       exit_code = tools::run_batch(e, o);
     } catch (const mission::ConfigError& ex) {
