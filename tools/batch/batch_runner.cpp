@@ -1,12 +1,14 @@
 #include "tools/batch/batch_runner.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstring>
@@ -49,7 +51,8 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
 }
 
 // In the child: one run, start to row. Never returns.
-[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, pid_t parent, bool drop_logs) {
+[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, pid_t parent, bool drop_logs,
+                            double* sim_time) {
   // A run dies with the batch, so a resumed batch never races an orphan for the same directory.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(1);
@@ -65,6 +68,7 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     }
     InProcessOptions o;
     o.progress = false;
+    o.on_time = [sim_time](double t) { std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed); };
     const auto s = run_inprocess(r.mission, d, o);
     write_file_atomically(dir / "row.json", make_row(r, s, ownship).dump(1) + "\n");
     if (drop_logs) fs::remove_all(d.logs());  // after the row: a kill in between only leaves logs behind
@@ -90,34 +94,35 @@ struct Perf {
   long max_rss_kib = 0;
 };
 
+// The progress bar and ETA, by simulated seconds: runs report their mission time through a
+// shared page, so the estimate moves during long runs instead of only when one ends.
 class Progress {
  public:
-  Progress(bool on, size_t total, size_t done) : on_(on), tty_(isatty(STDERR_FILENO)), total_(total), done0_(done), done_(done) {}
-  void finished() { ++done_; draw(true); }
-  void tick(size_t running) {
+  Progress(bool on, size_t total_runs, size_t done_runs, double total_sim, double done_sim)
+      : on_(on), tty_(isatty(STDERR_FILENO)), total_(total_runs), done_(done_runs), total_sim_(total_sim), done0_sim_(done_sim) {}
+  void update(size_t done_runs, size_t running, double done_sim, bool event) {
+    done_ = done_runs;
     running_ = running;
-    draw(false);
+    if (!on_ || (!tty_ && !event)) return;
+    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const double fresh = done_sim - done0_sim_;  // simulated this session
+    std::string eta = "--";
+    if (fresh > 0 && el > 0) eta = hms((total_sim_ - done_sim) / (fresh / el));
+    constexpr int kWidth = 30;
+    const int filled = total_sim_ > 0 ? static_cast<int>(kWidth * std::min(1.0, done_sim / total_sim_)) : kWidth;
+    std::fprintf(stderr, "%s  [%s%s] %zu/%zu runs, %zu running, elapsed %s, ETA %s   %s", tty_ ? "\r" : "",
+                 std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(kWidth - filled), '.').c_str(),
+                 done_, total_, running_, hms(el).c_str(), eta.c_str(), tty_ ? "" : "\n");
+    std::fflush(stderr);
   }
   void end() {
     if (on_ && tty_) std::fprintf(stderr, "\n");
   }
 
  private:
-  void draw(bool event) {
-    if (!on_ || (!tty_ && !event)) return;
-    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
-    const size_t fresh = done_ - done0_;
-    std::string eta = "--";
-    if (fresh > 0) eta = hms(el / static_cast<double>(fresh) * static_cast<double>(total_ - done_));
-    constexpr int kWidth = 30;
-    const int filled = total_ ? static_cast<int>(kWidth * done_ / total_) : kWidth;
-    std::fprintf(stderr, "%s  [%s%s] %zu/%zu runs, %zu running, elapsed %s, ETA %s   %s", tty_ ? "\r" : "",
-                 std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(kWidth - filled), '.').c_str(),
-                 done_, total_, running_, hms(el).c_str(), eta.c_str(), tty_ ? "" : "\n");
-    std::fflush(stderr);
-  }
   bool on_, tty_;
-  size_t total_, done0_, done_, running_ = 0;
+  size_t total_, done_, running_ = 0;
+  double total_sim_, done0_sim_;
   Clock::time_point t0_ = Clock::now();
 };
 
@@ -174,8 +179,25 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
   std::fprintf(stderr, "forehand batch %s: %zu runs (%zu already finished), %d job%s, into %s\n", e.name.c_str(), plan.size(), already,
                opt.jobs, opt.jobs == 1 ? "" : "s", out.string().c_str());
 
+  // One mission-time slot per run, shared with the children (written by them, read here).
+  void* page = ::mmap(nullptr, sizeof(double) * plan.size(), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (page == MAP_FAILED) throw std::runtime_error("cannot map the progress page: " + std::string(std::strerror(errno)));
+  double* sim_time = static_cast<double*>(page);
+  double total_sim = 0, done_sim = 0;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    total_sim += plan[i].mission.duration;
+    sim_time[i] = rows[i].is_null() ? 0.0 : plan[i].mission.duration;
+    done_sim += sim_time[i];
+  }
+  auto simulated = [&] {
+    double sum = 0;
+    for (size_t i = 0; i < plan.size(); ++i) sum += std::atomic_ref<double>(sim_time[i]).load(std::memory_order_relaxed);
+    return sum;
+  };
+  size_t done_runs = already;
+
   std::fflush(nullptr);  // children must not inherit unflushed output
-  Progress progress(opt.progress, plan.size(), already);
+  Progress progress(opt.progress, plan.size(), already, total_sim, done_sim);
   std::map<pid_t, std::pair<size_t, Clock::time_point>> running;
   std::vector<Perf> perfs;
   std::vector<std::string> failures;
@@ -188,14 +210,14 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
       const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot fork a run: " + std::string(std::strerror(errno)));
-      if (pid == 0) run_child(plan[i], dir, ownship, parent, opt.drop_logs);
+      if (pid == 0) run_child(plan[i], dir, ownship, parent, opt.drop_logs, &sim_time[i]);
       running[pid] = {i, Clock::now()};
     }
     int status = 0;
     rusage ru{};
     const pid_t pid = ::wait4(-1, &status, WNOHANG, &ru);
     if (pid <= 0) {
-      progress.tick(running.size());
+      progress.update(done_runs, running.size(), simulated(), false);
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
       continue;
     }
@@ -212,16 +234,20 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
     rows[i] = finished_row(dir / "row.json", plan[i]);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !rows[i].is_null()) {
       perfs.push_back(p);
+      ++done_runs;
+      sim_time[i] = plan[i].mission.duration;
       write_file_atomically(dir / "perf.json", nlohmann::json{{"wall_s", p.wall}, {"cpu_s", p.cpu}, {"max_rss_kib", p.max_rss_kib}}.dump() + "\n");
     } else {
       const std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                                                   : "exit code " + std::to_string(WEXITSTATUS(status));
       failures.push_back(plan[i].id() + " failed (" + how + "); see " + (dir / "run.log").string());
       rows[i] = nullptr;
+      sim_time[i] = 0;  // not done: the estimate must not count it
     }
-    progress.finished();
+    progress.update(done_runs, running.size(), simulated(), true);
   }
   progress.end();
+  ::munmap(page, sizeof(double) * plan.size());
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
 
   std::vector<nlohmann::json> done;

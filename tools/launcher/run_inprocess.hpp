@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
 
@@ -9,6 +11,7 @@ namespace forehand::tools {
 
 struct InProcessOptions {
   bool progress = true;  // a progress line on stderr
+  std::function<void(double)> on_time;  // if set, called with the mission time as the run goes (forehand batch)
 };
 
 /// Runs the whole mission on the in-process host into `dir` and returns its summary (also
