@@ -68,8 +68,9 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     }
     InProcessOptions o;
     o.progress = false;
-    o.on_time = [sim_time](double t) { std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed); };
-    const auto s = run_inprocess(r.mission, d, o);
+    const auto s = run_inprocess(r.mission, d, o, [sim_time](double t) {
+      std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed);
+    });
     write_file_atomically(dir / "row.json", make_row(r, s, ownship).dump(1) + "\n");
     if (drop_logs) fs::remove_all(d.logs());  // after the row: a kill in between only leaves logs behind
     rc = 0;

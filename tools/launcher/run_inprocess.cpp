@@ -11,7 +11,8 @@
 
 namespace forehand::tools {
 
-nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt) {
+nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt,
+                             const std::function<void(double)>& on_time) {
   host::InProcessHost h;
   h.add_community("shoreside");
   const mission::VesselSpec shore = mission::shoreside_spec(m);
@@ -26,7 +27,7 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   const bool tty = isatty(fileno(stderr));
   double next_line = 0;
   h.run(m.duration, [&](double t) {
-    if (opt.on_time) opt.on_time(t);
+    if (on_time) on_time(t);
     if (!opt.progress) return;
     if (!tty) {  // a log file gets a few whole lines, not carriage returns
       if (t < next_line) return;

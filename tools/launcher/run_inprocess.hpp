@@ -11,11 +11,12 @@ namespace forehand::tools {
 
 struct InProcessOptions {
   bool progress = true;  // a progress line on stderr
-  std::function<void(double)> on_time;  // if set, called with the mission time as the run goes (forehand batch)
 };
 
 /// Runs the whole mission on the in-process host into `dir` and returns its summary (also
-/// written to summary.json). Throws mission::ConfigError on a bad mission.
-nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt = {});
+/// written to summary.json). Throws mission::ConfigError on a bad mission. `on_time`, if given,
+/// is called with the mission time as the run goes (forehand batch's progress).
+nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt = {},
+                             const std::function<void(double)>& on_time = {});
 
 }  // namespace forehand::tools
