@@ -14,6 +14,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 if(FOREHAND_WERROR)
   # Generated LCM code trips -Wmaybe-uninitialized at -O2 even as a SYSTEM include (PLATFORM.md).
   add_compile_options(-Werror -Wno-maybe-uninitialized)
+  # GCC 12 reports impossible memcpy overlaps inside std::string operator+ at -O2 (GCC bug 105329),
+  # depending on what gets inlined where; it comes and goes with unrelated edits. Keep it a warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-error=restrict)
+  endif()
 endif()
 
 include(cmake/Dependencies.cmake)

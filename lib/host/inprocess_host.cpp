@@ -88,10 +88,18 @@ void InProcessHost::record_logs(const std::filesystem::path& dir) {
   }
 }
 
+void InProcessHost::set_appcast_period(double seconds) {
+  if (started_) throw std::logic_error("set_appcast_period after run");
+  const int64_t us = clock::to_utime(seconds) / 1000 * 1000;
+  if (!(seconds > 0) || us <= 0) throw std::invalid_argument("appcast period must be at least 1 ms");
+  appcast_us_ = us;
+}
+
 void InProcessHost::compute_step() {
+  if (appcast_us_ == 0) appcast_us_ = clock::to_utime(kAppcastPeriod);
   int64_t step = 0;
   for (const auto& s : slots_) step = std::gcd(step, s->period_us);
-  step = std::gcd(step, clock::to_utime(kAppcastPeriod));
+  step = std::gcd(step, appcast_us_);
   clock_.step_us = step > 0 ? step : 50000;
 }
 
@@ -112,7 +120,7 @@ void InProcessHost::run(double until, const std::function<void(double)>& progres
     started_ = true;
   }
   const int64_t end = clock::to_utime(until);
-  const int64_t appcast_us = clock::to_utime(kAppcastPeriod);
+  const int64_t appcast_us = appcast_us_;
   int64_t next_progress = clock_.utime;
   while (clock_.utime <= end) {
     const double t = clock_.now();

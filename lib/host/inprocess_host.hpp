@@ -32,6 +32,11 @@ class InProcessHost {
   /// mission time. Call before run().
   void record_logs(const std::filesystem::path& dir);
 
+  /// Mission seconds between each app's APPCAST (default kAppcastPeriod, whole milliseconds,
+  /// > 0). Batch runs use a longer period: nobody watches them live, and status text is costly.
+  /// Call before run(); throws std::invalid_argument for a bad value.
+  void set_appcast_period(double seconds);
+
   /// Runs from the current time to mission time `until` (seconds). `progress` is called about
   /// once per simulated minute with the mission time.
   void run(double until, const std::function<void(double)>& progress = {});
@@ -57,6 +62,7 @@ class InProcessHost {
   std::vector<std::unique_ptr<Community>> communities_;
   std::vector<std::unique_ptr<Slot>> slots_;
   bool started_ = false;
+  int64_t appcast_us_ = 0;  // 0 = kAppcastPeriod
 };
 
 }  // namespace forehand::host

@@ -1,5 +1,5 @@
 // forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop,
-// status, encounters, replay.
+// status, encounters, replay, batch.
 #include <iostream>
 
 #include "host/allocator.hpp"
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       "  forehand status missions/fleet/five.yaml --watch       # every vessel and app of a launched mission\n"
       "  forehand encounters runs/alpha1                        # encounter report of a run (like alogcd)\n"
       "  forehand replay runs/alpha1 -o alpha1.html             # self-contained HTML replay of a run\n"
+      "  forehand batch missions/experiments/batch6.yaml -j 2   # an experiment's runs, with statistics\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
   int exit_code = forehand::cli::kOk;
   forehand::cli::add_run(app, exit_code);
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   forehand::cli::add_status(app, exit_code);
   forehand::cli::add_encounters(app, exit_code);
   forehand::cli::add_replay(app, exit_code);
+  forehand::cli::add_batch(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

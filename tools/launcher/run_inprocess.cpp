@@ -21,8 +21,10 @@ void add_mission_apps(host::InProcessHost& h, const mission::Mission& m) {
   }
 }
 
-nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt) {
+nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt,
+                             const std::function<void(double)>& on_time) {
   host::InProcessHost h;
+  h.set_appcast_period(opt.appcast_period);
   add_mission_apps(h, m);
   h.record_logs(dir.logs());
   write_mission_as_run(dir, m);
@@ -30,6 +32,7 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   const bool tty = isatty(fileno(stderr));
   double next_line = 0;
   h.run(m.duration, [&](double t) {
+    if (on_time) on_time(t);
     if (!opt.progress) return;
     if (!tty) {  // a log file gets a few whole lines, not carriage returns
       if (t < next_line) return;

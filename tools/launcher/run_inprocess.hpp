@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
+
+#include "host/appcast.hpp"
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
@@ -14,10 +17,13 @@ void add_mission_apps(host::InProcessHost& h, const mission::Mission& m);
 
 struct InProcessOptions {
   bool progress = true;  // a progress line on stderr
+  double appcast_period = host::kAppcastPeriod;  // mission s between APPCASTs (batch: longer)
 };
 
 /// Runs the whole mission on the in-process host into `dir` and returns its summary (also
-/// written to summary.json). Throws mission::ConfigError on a bad mission.
-nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt = {});
+/// written to summary.json). Throws mission::ConfigError on a bad mission. `on_time`, if given,
+/// is called with the mission time as the run goes (forehand batch's progress).
+nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt = {},
+                             const std::function<void(double)>& on_time = {});
 
 }  // namespace forehand::tools

@@ -218,6 +218,21 @@ TEST(InProcessHostRun, OneAppcastPerSecondPerApp) {
   EXPECT_EQ(last.num_warnings, 0);
 }
 
+TEST(InProcessHostRun, AppcastPeriodIsConfigurable) {
+  TwoApps t;
+  t.host.set_appcast_period(10);
+  AppcastRecorder rec;
+  t.host.lcm("harbor").subscribe("APPCAST", &AppcastRecorder::on_appcast, &rec);
+  t.host.run(25.0);
+  std::map<std::string, std::vector<int64_t>> times;
+  for (const auto& c : rec.casts) times[c.app].push_back(c.utime);
+  for (const auto& [app, ts] : times) EXPECT_EQ(ts, (std::vector<int64_t>{10'000'000, 20'000'000})) << app;
+  EXPECT_THROW(t.host.set_appcast_period(5), std::logic_error) << "changed after run";
+  InProcessHost fresh;
+  EXPECT_THROW(fresh.set_appcast_period(0), std::invalid_argument);
+  EXPECT_THROW(fresh.set_appcast_period(0.0004), std::invalid_argument);
+}
+
 TEST(InProcessHostRun, GarbledBytesAreCountedAndDropped) {
   TwoApps t;
   AppcastRecorder rec;
