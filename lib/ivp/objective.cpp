@@ -43,6 +43,28 @@ Grid couple(const Domain& d, const Line& course_values, const Line& speed_values
   return out;
 }
 
+namespace {
+// Cell by cell, skipping NaN: the reference rule solve() follows with a faster path for finite grids.
+Decision argmax_scan(const Domain& d, const Grid& total) {
+  Decision best;
+  best.ok = true;
+  best.utility = -std::numeric_limits<double>::infinity();
+  for (int ci = 0; ci < d.course.n; ++ci) {
+    for (int si = 0; si < d.speed.n; ++si) {
+      const double u = total(ci, si);
+      if (u >= best.utility) {
+        best.utility = u;
+        best.course_index = ci;
+        best.speed_index = si;
+      }
+    }
+  }
+  best.course = d.course.value(best.course_index);
+  best.speed = d.speed.value(best.speed_index);
+  return best;
+}
+}  // namespace
+
 Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   Grid total = Grid::Zero(d.course.n, d.speed.n);
   bool any = false;
@@ -60,18 +82,19 @@ Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   if (!any) return best;
   best.ok = true;
   best.utility = -std::numeric_limits<double>::infinity();
-  // The last maximum in (course, speed) order wins ties. Scanned in memory order (speed outer),
-  // so a tie goes to the larger course index, then the larger speed index.
-  for (int si = 0; si < d.speed.n; ++si) {
-    for (int ci = 0; ci < d.course.n; ++ci) {
-      const double u = total(ci, si);
-      if (u > best.utility || (u == best.utility && ci >= best.course_index)) {
-        best.utility = u;
-        best.course_index = ci;
-        best.speed_index = si;
-      }
-    }
-  }
+  // The last maximum in (course, speed) order wins ties: the highest course index holding the
+  // maximum, then its highest speed index. Row maxima first (a vectorised pass over the
+  // column-major grid), then two short scans, instead of a branchy scan of every cell.
+  if (!total.allFinite()) return argmax_scan(d, total);  // NaN / inf: the cell-by-cell rules
+  const Line row_max = total.rowwise().maxCoeff();
+  const double top = row_max.maxCoeff();
+  int ci = d.course.n - 1;
+  while (ci > 0 && row_max(ci) != top) --ci;
+  int si = d.speed.n - 1;
+  while (si > 0 && total(ci, si) != top) --si;
+  best.utility = top;
+  best.course_index = ci;
+  best.speed_index = si;
   best.course = d.course.value(best.course_index);
   best.speed = d.speed.value(best.speed_index);
   return best;

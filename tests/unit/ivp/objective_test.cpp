@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -178,6 +181,38 @@ TEST(IvpObjectiveSolve, TieBreakIsCourseMajor) {
   EXPECT_EQ(ab.speed_index, 0);
   EXPECT_EQ(ba.course_index, ab.course_index);
   EXPECT_EQ(ba.speed_index, ab.speed_index);
+}
+
+TEST(IvpObjectiveSolve, FastArgmaxMatchesTheCellByCellRule) {
+  // Random grids with many ties (values on a coarse lattice): the solver's answer is the last
+  // maximum in course-major order, as a plain scan of every cell finds it.
+  const Domain d;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> level(0, 4);
+  for (int trial = 0; trial < 200; ++trial) {
+    Grid g(d.course.n, d.speed.n);
+    for (int ci = 0; ci < d.course.n; ++ci)
+      for (int si = 0; si < d.speed.n; ++si) g(ci, si) = 25.0 * level(rng);
+    int want_c = 0, want_s = 0;
+    double best = -1;
+    for (int ci = 0; ci < d.course.n; ++ci)
+      for (int si = 0; si < d.speed.n; ++si)
+        if (g(ci, si) >= best) {
+          best = g(ci, si);
+          want_c = ci;
+          want_s = si;
+        }
+    const Decision r = solve(d, {{"g", 1, g}});
+    ASSERT_EQ(r.course_index, want_c) << "trial " << trial;
+    ASSERT_EQ(r.speed_index, want_s) << "trial " << trial;
+  }
+  Grid nan = Grid::Constant(d.course.n, d.speed.n, 50);
+  nan(3, 4) = std::nan("");
+  nan(2, 1) = 60;
+  const Decision r = solve(d, {{"n", 1, nan}});
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(r.course_index, 2);  // NaN cells are skipped
+  EXPECT_EQ(r.speed_index, 1);
 }
 
 struct TradeCase {
