@@ -65,7 +65,7 @@ std::optional<ivp::Grid> AvdColregsBehavior::run(const HelmContext& ctx) {
       why_.clear();
       return std::move(last_.values);
     case colregs::StepOutcome::no_objective:
-      why_ = "no objective (relevance " + std::to_string(last_.relevance) + ")";
+      why_ = "no objective";  // status() prints the relevance; no formatting on the hot path
       return std::nullopt;
     case colregs::StepOutcome::no_safe_option:
       error_ = "no safe option with " + contact_ + ": " + last_.message;
