@@ -13,7 +13,15 @@ struct InProcessHost::Community {
   std::unique_ptr<lcm::LCM> lcm;
   std::unique_ptr<lcm::LogFile> log;
   const clock::SteppedClock* clock = nullptr;
+  const EventTap* tap = nullptr;
+  bool listening = false;  // subscribed to every channel, for the log and the tap
   int64_t events = 0;
+
+  void listen() {
+    if (listening) return;
+    lcm->subscribe(".*", &Community::on_any, this);
+    listening = true;
+  }
 
   void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     lcm::LogEvent ev;
@@ -22,7 +30,8 @@ struct InProcessHost::Community {
     ev.channel = channel;
     ev.datalen = static_cast<int32_t>(rbuf->data_size);
     ev.data = rbuf->data;
-    log->writeEvent(&ev);
+    if (log) log->writeEvent(&ev);
+    if (tap && *tap) (*tap)(name, ev);
   }
 };
 
@@ -45,6 +54,10 @@ void InProcessHost::add_community(const std::string& name) {
   c->lcm = std::make_unique<lcm::LCM>("memq://");
   if (!c->lcm->good()) throw std::runtime_error("cannot create the memq:// bus for community " + name);
   c->clock = &clock_;
+  if (tap_) {
+    c->tap = &tap_;
+    c->listen();
+  }
   communities_.push_back(std::move(c));
 }
 
@@ -84,7 +97,16 @@ void InProcessHost::record_logs(const std::filesystem::path& dir) {
     const auto path = (dir / (c->name + ".lcmlog")).string();
     c->log = std::make_unique<lcm::LogFile>(path, "w");
     if (!c->log->good()) throw std::runtime_error("cannot write log file " + path);
-    c->lcm->subscribe(".*", &Community::on_any, c.get());
+    c->listen();
+  }
+}
+
+void InProcessHost::tap_events(EventTap tap) {
+  if (started_) throw std::logic_error("tap_events after run");
+  tap_ = std::move(tap);
+  for (auto& c : communities_) {
+    c->tap = &tap_;
+    c->listen();
   }
 }
 

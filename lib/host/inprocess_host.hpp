@@ -31,6 +31,11 @@ class InProcessHost {
   /// Records every message of every community to `<dir>/<community>.lcmlog`, stamped with
   /// mission time. Call before run().
   void record_logs(const std::filesystem::path& dir);
+  /// Hands every message of every community, as its log records it (same fields, same order),
+  /// to `tap` as it is delivered: a run is summarised live instead of reading its logs back.
+  /// Call before run().
+  using EventTap = std::function<void(const std::string& community, const lcm::LogEvent& ev)>;
+  void tap_events(EventTap tap);
 
   /// Mission seconds between each app's APPCAST (default kAppcastPeriod, whole milliseconds,
   /// > 0). Batch runs use a longer period: nobody watches them live, and status text is costly.
@@ -63,6 +68,7 @@ class InProcessHost {
   std::vector<std::unique_ptr<Slot>> slots_;
   bool started_ = false;
   int64_t appcast_us_ = 0;  // 0 = kAppcastPeriod
+  EventTap tap_;
 };
 
 }  // namespace forehand::host

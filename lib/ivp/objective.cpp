@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace forehand::ivp {
 
@@ -43,6 +44,37 @@ Grid couple(const Domain& d, const Line& course_values, const Line& speed_values
   return out;
 }
 
+Separable couple_parts(const Line& course_values, const Line& speed_values, double course_pct) {
+  Line c = normalized(course_values, 0, course_pct);
+  Line s = normalized(speed_values, 0, 100 - course_pct);
+  const double c_min = c.minCoeff();
+  const double s_min = s.minCoeff();
+  const double mn = c_min + s_min;
+  const double mx = c.maxCoeff() + s.maxCoeff();
+  if (!(mx > mn)) return {std::move(c), std::move(s)};
+  const double k = 100 / (mx - mn);
+  return {(c - c_min) * k, (s - s_min) * k};
+}
+
+Separable speed_only(const Domain& d, const Line& speed_values) { return {Line::Zero(d.course.n), speed_values}; }
+
+Grid Function::grid() const {
+  if (!separable_) return grid_;
+  Grid out(parts_.course.size(), parts_.speed.size());
+  for (Eigen::Index si = 0; si < out.cols(); ++si) out.col(si) = parts_.course + parts_.speed(si);
+  return out;
+}
+
+double Function::min() const {
+  if (!separable_) return grid_.size() ? grid_.minCoeff() : 0.0;
+  return parts_.course.size() && parts_.speed.size() ? parts_.course.minCoeff() + parts_.speed.minCoeff() : 0.0;
+}
+
+double Function::max() const {
+  if (!separable_) return grid_.size() ? grid_.maxCoeff() : 0.0;
+  return parts_.course.size() && parts_.speed.size() ? parts_.course.maxCoeff() + parts_.speed.maxCoeff() : 0.0;
+}
+
 namespace {
 // Cell by cell, skipping NaN: the reference rule solve() follows with a faster path for finite grids.
 Decision argmax_scan(const Domain& d, const Grid& total) {
@@ -65,21 +97,75 @@ Decision argmax_scan(const Domain& d, const Grid& total) {
 }
 }  // namespace
 
-Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
-  Grid total = Grid::Zero(d.course.n, d.speed.n);
-  bool any = false;
+namespace {
+bool usable(const Domain& d, const Objective& of) {
+  return of.pwt > 0 && of.values.rows() == d.course.n && of.values.cols() == d.speed.n;
+}
+
+// The last maximum of a finite line: the highest index holding it.
+Eigen::Index last_max(const Line& v) {
+  const double top = v.maxCoeff();
+  Eigen::Index i = v.size() - 1;
+  while (i > 0 && v(i) != top) --i;
+  return i;
+}
+
+// Every function separable: the sum is course(ci) + speed(si), maximised line by line. The
+// last maximum of each line is the grid's last maximum in (course, speed) order, the rule below.
+// Returns nullopt when a line is not finite, for the cell-by-cell rules.
+std::optional<Decision> solve_separable(const Domain& d, const std::vector<Objective>& objectives) {
+  Line course = Line::Zero(d.course.n);
+  Line speed = Line::Zero(d.speed.n);
   for (const auto& of : objectives) {
-    if (!(of.pwt > 0) || of.values.rows() != d.course.n || of.values.cols() != d.speed.n) continue;
-    const double range = of.values.maxCoeff() - of.values.minCoeff();
-    if (range > 100) {
-      total += of.pwt * normalized(of.values, 0, 100);
+    if (!usable(d, of)) continue;
+    const Separable& p = of.values.parts();
+    const double range = of.values.max() - of.values.min();
+    if (range > 100) {  // normalised to [0, 100]: both lines shifted to 0 and scaled alike
+      const double k = of.pwt * (100 / range);
+      course += (p.course - p.course.minCoeff()) * k;
+      speed += (p.speed - p.speed.minCoeff()) * k;
     } else {
-      total += of.pwt * of.values;
+      course += of.pwt * p.course;
+      speed += of.pwt * p.speed;
     }
+  }
+  if (!course.allFinite() || !speed.allFinite()) return std::nullopt;
+  Decision best;
+  best.ok = true;
+  best.course_index = static_cast<int>(last_max(course));
+  best.speed_index = static_cast<int>(last_max(speed));
+  best.utility = course(best.course_index) + speed(best.speed_index);
+  best.course = d.course.value(best.course_index);
+  best.speed = d.speed.value(best.speed_index);
+  return best;
+}
+}  // namespace
+
+Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
+  bool any = false;
+  bool all_separable = true;
+  for (const auto& of : objectives) {
+    if (!usable(d, of)) continue;
     any = true;
+    all_separable = all_separable && of.values.separable();
+  }
+  if (!any) return Decision{};
+  if (all_separable) {
+    if (auto best = solve_separable(d, objectives)) return *best;
+  }
+  Grid total = Grid::Zero(d.course.n, d.speed.n);
+  for (const auto& of : objectives) {
+    if (!usable(d, of)) continue;
+    const Grid materialised = of.values.separable() ? of.values.grid() : Grid();
+    const Grid& values = of.values.separable() ? materialised : of.values.dense();
+    const double range = values.maxCoeff() - values.minCoeff();
+    if (range > 100) {
+      total += of.pwt * normalized(values, 0, 100);
+    } else {
+      total += of.pwt * values;
+    }
   }
   Decision best;
-  if (!any) return best;
   best.ok = true;
   best.utility = -std::numeric_limits<double>::infinity();
   // The last maximum in (course, speed) order wins ties: the highest course index holding the

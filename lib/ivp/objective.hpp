@@ -19,11 +19,48 @@ using Grid = Eigen::ArrayXXd;
 /// Values along one axis.
 using Line = Eigen::ArrayXd;
 
+/// A separable function f(course, speed) = course(ci) + speed(si), kept as its two lines. What
+/// couple() and the speed-only or course-only lifts make: the Waypoint and DensityCount
+/// functions. Kept apart, the solver needs O(n + m) work instead of O(n x m).
+struct Separable {
+  Line course;  // one value per course index
+  Line speed;   // one value per speed index
+};
+
+/// A behavior's function over the grid: any grid, or a separable one. Implicit from both, so a
+/// behavior returns whichever it makes.
+class Function {
+ public:
+  Function() = default;
+  Function(Grid g) : grid_(std::move(g)) {}  // NOLINT(google-explicit-constructor)
+  Function(Separable s) : parts_(std::move(s)), separable_(true) {}  // NOLINT(google-explicit-constructor)
+
+  bool separable() const { return separable_; }
+  /// The lines of a separable function (empty lines otherwise).
+  const Separable& parts() const { return parts_; }
+  /// The values at every grid point (sums the lines of a separable function).
+  Grid grid() const;
+  /// The grid of a function that is not separable, without a copy (empty for a separable one).
+  const Grid& dense() const { return grid_; }
+  Eigen::Index rows() const { return separable_ ? parts_.course.size() : grid_.rows(); }
+  Eigen::Index cols() const { return separable_ ? parts_.speed.size() : grid_.cols(); }
+  double operator()(Eigen::Index ci, Eigen::Index si) const {
+    return separable_ ? parts_.course(ci) + parts_.speed(si) : grid_(ci, si);
+  }
+  double min() const;
+  double max() const;
+
+ private:
+  Grid grid_;
+  Separable parts_;
+  bool separable_ = false;
+};
+
 /// A behavior's contribution: utilities over the grid, usually in [0,100], and its priority weight.
 struct Objective {
   std::string source;  // behavior name; also the tie-break order (alphabetical, as in MOOS)
   double pwt = 100;
-  Grid values;
+  Function values;
 };
 
 /// Rescales v linearly onto [lo, hi]; a flat function is returned unchanged.
@@ -38,6 +75,11 @@ Grid from_speed(const Domain& d, const Line& speed_values);
 /// MOOS OF_Coupler: course part normalised to [0, course_pct], speed part to [0, 100 - course_pct],
 /// summed over the grid and normalised to [0, 100].
 Grid couple(const Domain& d, const Line& course_values, const Line& speed_values, double course_pct = 50);
+/// The same function as couple(), kept separable: its two lines, shifted and scaled so that their
+/// sum is couple()'s value at every grid point (up to rounding).
+Separable couple_parts(const Line& course_values, const Line& speed_values, double course_pct = 50);
+/// A speed-only function as a separable one (zero along course).
+Separable speed_only(const Domain& d, const Line& speed_values);
 
 struct Decision {
   bool ok = false;      // false when no objective had pwt > 0
@@ -51,7 +93,8 @@ struct Decision {
 /// Exact argmax over the grid of sum(pwt_i * f_i). Functions with pwt <= 0 (or NaN) are dropped;
 /// a function whose range exceeds 100 is first normalised to [0, 100] (as IvP's Problem::addOF).
 /// Ties go to the highest flattened index (course-major), mirroring IvP's upper-index rule, so
-/// the result never depends on the order objectives were added.
+/// the result never depends on the order objectives were added. When every function is
+/// separable, so is the sum: its course and speed lines are maximised apart, O(n + m).
 Decision solve(const Domain& d, const std::vector<Objective>& objectives);
 
 }  // namespace forehand::ivp

@@ -45,25 +45,33 @@ double distance_to_summit(double v, const ZaicPeak& z) {
   return z.wrap ? geom::heading_diff(v, z.summit) : std::fabs(v - z.summit);
 }
 
-double peak_value(double d, const ZaicPeak& z) {
+// The peak over a whole line of distances, as array operations (the helm builds several of these
+// per iteration): the same arithmetic as the piecewise definition, branch by branch.
+Line peak_values(const Line& d, const ZaicPeak& z) {
   const double delta = z.peakwidth > 0 ? z.summitdelta : 0.0;
-  double f = z.minutil;
-  if (z.peakwidth > 0 && d <= z.peakwidth) {
-    f = z.maxutil - delta * d / z.peakwidth;
-  } else if (d <= z.peakwidth + z.basewidth) {
-    // basewidth > 0 here: with basewidth == 0 this branch is reached only at d == peakwidth == 0.
-    const double edge = z.maxutil - delta;
-    f = z.basewidth > 0 ? edge - (edge - z.minutil) * (d - z.peakwidth) / z.basewidth : edge;
-  }
-  return std::min(f, z.maxutil);
+  const double edge = z.maxutil - delta;
+  // basewidth > 0 for the flank; with basewidth == 0 it is reached only at d == peakwidth == 0.
+  const Line flank = z.basewidth > 0 ? Line(edge - (edge - z.minutil) * (d - z.peakwidth) / z.basewidth)
+                                     : Line(Line::Constant(d.size(), edge));
+  Line f = (d <= z.peakwidth + z.basewidth).select(flank, z.minutil);
+  if (z.peakwidth > 0) f = (d <= z.peakwidth).select(z.maxutil - delta * d / z.peakwidth, f);
+  return f.min(z.maxutil);
 }
 
 }  // namespace
 
 Line zaic_peak(const Axis& axis, const ZaicPeak& z) {
   check(axis, z);
-  Line out(axis.n);
-  for (int i = 0; i < axis.n; ++i) out(i) = peak_value(distance_to_summit(axis.value(i), z), z);
+  Line d(axis.n);
+  for (int i = 0; i < axis.n; ++i) d(i) = axis.value(i);
+  if (z.wrap && d.minCoeff() >= 0 && d.maxCoeff() <= 360) {
+    // Points on the circle: fold the summit into [0, 360) once instead of an fmod per point.
+    d = (d - geom::angle360(z.summit)).abs();
+    d = (d > 180).select(360 - d, d);
+  } else {
+    for (int i = 0; i < axis.n; ++i) d(i) = distance_to_summit(d(i), z);
+  }
+  Line out = peak_values(d, z);
 
   // Without the insist, a narrow peak between grid points would vanish and the behavior would
   // express no preference at all.
@@ -71,9 +79,9 @@ Line zaic_peak(const Axis& axis, const ZaicPeak& z) {
     int best = 0;
     double best_d = distance_to_summit(axis.value(0), z);
     for (int i = 1; i < axis.n; ++i) {
-      const double d = distance_to_summit(axis.value(i), z);
-      if (d < best_d) {
-        best_d = d;
+      const double di = distance_to_summit(axis.value(i), z);
+      if (di < best_d) {
+        best_d = di;
         best = i;
       }
     }

@@ -55,6 +55,7 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
     s.helm = r.child("helm");
     s.density = r.child("density");
     s.bridge = r.child("bridge");
+    s.apps = r.child("apps");  // checked against the app kinds by vehicles::vessel_apps(m, v)
     r.finish();
     if (!valid_name(s.name)) {
       r.fail(vn["name"], "name", "'" + s.name + "' is not a valid vessel name",

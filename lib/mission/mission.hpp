@@ -41,6 +41,8 @@ struct VesselSpec {
   YAML::Node helm;
   YAML::Node density;
   YAML::Node bridge;
+  /// The vessel's `apps:` list (Antler's Run lines): which of its apps run; undefined = all of them.
+  YAML::Node apps;
 };
 
 template <class V>

@@ -8,8 +8,8 @@
 
 namespace forehand::waypoint {
 
-ivp::Grid waypoint_objective(const ivp::Domain& d, const geom::Vec2& ownship, double heading_deg,
-                             const geom::Vec2& track_point, double speed) {
+ivp::Separable waypoint_parts(const ivp::Domain& d, const geom::Vec2& ownship, double heading_deg,
+                              const geom::Vec2& track_point, double speed) {
   if (!(speed >= 0) || !std::isfinite(speed)) {
     throw std::invalid_argument("waypoint_objective: speed must be finite and >= 0");
   }
@@ -25,7 +25,12 @@ ivp::Grid waypoint_objective(const ivp::Domain& d, const geom::Vec2& ownship, do
   const ivp::Line keep_heading =
       ivp::zaic_peak(d.course, ivp::ZaicPeak{geom::angle360(heading_deg), 30, 180, 5, 0, 20, true});
 
-  return ivp::couple(d, toward_track + keep_heading, speed_values, 50);
+  return ivp::couple_parts(toward_track + keep_heading, speed_values, 50);
+}
+
+ivp::Grid waypoint_objective(const ivp::Domain& d, const geom::Vec2& ownship, double heading_deg,
+                             const geom::Vec2& track_point, double speed) {
+  return ivp::Function(waypoint_parts(d, ownship, heading_deg, track_point, speed)).grid();
 }
 
 }  // namespace forehand::waypoint

@@ -19,5 +19,8 @@ namespace forehand::waypoint {
 /// is negative or not finite, or heading_deg is not finite.
 ivp::Grid waypoint_objective(const ivp::Domain& d, const geom::Vec2& ownship, double heading_deg,
                              const geom::Vec2& track_point, double speed);
+/// The same function kept separable (ivp::couple_parts), as the Waypoint behavior hands it over.
+ivp::Separable waypoint_parts(const ivp::Domain& d, const geom::Vec2& ownship, double heading_deg,
+                              const geom::Vec2& track_point, double speed);
 
 }  // namespace forehand::waypoint

@@ -177,7 +177,7 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   };
   if (wanted("shoreside")) start_group("shoreside", shoreside::shoreside_apps());
   for (const auto& v : m.vessels)
-    if (wanted(v.name)) start_group(v.name, vehicles::vessel_apps());
+    if (wanted(v.name)) start_group(v.name, vehicles::vessel_apps(m, v));
   // launch.json: the shared clock and every process, so a group or an app can be restarted by
   // hand against the running mission (e.g. on another machine, or after a crash).
   nlohmann::json info = {{"wall0", wall0}, {"warp", m.warp}, {"mission", mission_path.string()}, {"processes", nlohmann::json::array()}};

@@ -17,7 +17,7 @@ void add_mission_apps(host::InProcessHost& h, const mission::Mission& m) {
   for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));
   for (const auto& v : m.vessels) {
     h.add_community(v.name);
-    for (const auto* info : vehicles::vessel_apps()) h.add_app(v.name, info->make(m, v));
+    for (const auto* info : vehicles::vessel_apps(m, v)) h.add_app(v.name, info->make(m, v));
   }
 }
 
@@ -27,6 +27,9 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   h.set_appcast_period(opt.appcast_period);
   add_mission_apps(h, m);
   h.record_logs(dir.logs());
+  // Summarised as the logs are written: the same events, without reading hundreds of MB back.
+  RunTally tally(m);
+  h.tap_events([&tally](const std::string& community, const lcm::LogEvent& ev) { tally.add(community, ev); });
   write_mission_as_run(dir, m);
   const auto wall0 = std::chrono::steady_clock::now();
   const bool tty = isatty(fileno(stderr));
@@ -46,7 +49,7 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   h.finish();
   if (opt.progress && tty) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  nlohmann::json s = summarize_run(dir, m, "inprocess");
+  nlohmann::json s = tally.summary("inprocess", nlohmann::json::array());
   s["wall_s"] = wall;
   s["sim_seconds_per_wall_second"] = wall > 0 ? m.duration / wall : 0.0;
   write_file_atomically(dir.summary(), s.dump(2) + "\n");

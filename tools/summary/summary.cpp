@@ -91,20 +91,53 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
 // Reads one log once, handing every intact event to `each`. A missing log is reported only when
 // `missing_is_warning`; a damaged one always, with where the damage starts.
 template <class F>
-int64_t read_log(const std::filesystem::path& path, bool missing_is_warning, nlohmann::json& warnings, F&& each) {
+void read_log(const std::filesystem::path& path, bool missing_is_warning, nlohmann::json& warnings, F&& each) {
   LogReader log(path);
   if (!log.is_open()) {
     if (missing_is_warning || std::filesystem::exists(path)) warnings.push_back(path.string() + ": " + log.open_error());
-    return 0;
+    return;
   }
   while (const lcm::LogEvent* ev = log.next()) each(*ev);
   if (log.damage()) warnings.push_back(log.damage_warning());
-  return log.events();
 }
 
 }  // namespace
 
-nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const std::string& host) {
+struct RunTally::Shore {
+  std::map<std::string, RateTally> rates;
+  encounters::LoggedEvents logged;
+};
+
+struct RunTally::Vessel {
+  VesselTally t;
+  std::map<std::string, RateTally> rates;
+};
+
+RunTally::RunTally(const mission::Mission& m) : m_(m), shore_(std::make_unique<Shore>()) {
+  for (const auto& v : m.vessels) vessels_[v.name] = std::make_unique<Vessel>();
+}
+
+RunTally::~RunTally() = default;
+
+void RunTally::add(const std::string& community, const lcm::LogEvent& ev) {
+  if (community == "shoreside") {
+    tally_rate(ev, shore_->rates);
+    shore_->logged.add(ev);
+    return;
+  }
+  if (!last_ || community != last_name_) {
+    const auto it = vessels_.find(community);
+    if (it == vessels_.end()) return;  // not a vessel of the mission
+    last_ = it->second.get();
+    last_name_ = community;
+  }
+  ++last_->t.events;
+  tally_vessel(ev, community, last_->t);
+  tally_rate(ev, last_->rates);
+}
+
+nlohmann::json RunTally::summary(const std::string& host, nlohmann::json warnings) const {
+  const mission::Mission& m = m_;
   nlohmann::json s;
   s["mission"] = m.name;
   s["mission_id"] = m.id;
@@ -112,24 +145,14 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
   s["seed"] = m.seed;
   s["duration_s"] = m.duration;
   s["warp"] = host == "process" ? m.warp : 0.0;
-  nlohmann::json warnings = nlohmann::json::array();
   nlohmann::json vessels = nlohmann::json::object();
   // A vessel's apps' APPCASTs are in its own log (and, bridged, in the shoreside's): each app is
   // counted from its own community's log.
-  std::map<std::string, RateTally> rates;
-  encounters::LoggedEvents logged;
-  read_log(dir.log_of("shoreside"), false, warnings, [&](const lcm::LogEvent& ev) {
-    tally_rate(ev, rates);
-    logged.add(ev);
-  });
+  std::map<std::string, RateTally> rates = shore_->rates;
   for (const auto& v : m.vessels) {
-    VesselTally t;
-    std::map<std::string, RateTally> own;
-    t.events = read_log(dir.log_of(v.name), true, warnings, [&](const lcm::LogEvent& ev) {
-      tally_vessel(ev, v.name, t);
-      tally_rate(ev, own);
-    });
-    for (auto& [k, r] : own) rates[k] = r;
+    const Vessel& vt = *vessels_.at(v.name);
+    const VesselTally& t = vt.t;
+    for (const auto& [k, r] : vt.rates) rates[k] = r;
     nlohmann::json j;
     j["distance_m"] = t.distance;
     j["waypoints_captured"] = t.have_helm ? t.helm.waypoints_captured : 0;
@@ -152,7 +175,7 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
   }
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
-  s["encounters"] = encounters::figures_json(logged.events());
+  s["encounters"] = encounters::figures_json(shore_->logged.events());
   nlohmann::json app_rates = nlohmann::json::object();
   double worst = 1e9;
   for (const auto& [k, r] : rates) {
@@ -166,6 +189,15 @@ nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const
   s["worst_rate_ratio"] = app_rates.empty() ? 0.0 : worst;
   s["warnings"] = warnings;
   return s;
+}
+
+nlohmann::json summarize_run(const RunDir& dir, const mission::Mission& m, const std::string& host) {
+  RunTally tally(m);
+  nlohmann::json warnings = nlohmann::json::array();
+  read_log(dir.log_of("shoreside"), false, warnings, [&](const lcm::LogEvent& ev) { tally.add("shoreside", ev); });
+  for (const auto& v : m.vessels)
+    read_log(dir.log_of(v.name), true, warnings, [&](const lcm::LogEvent& ev) { tally.add(v.name, ev); });
+  return tally.summary(host, std::move(warnings));
 }
 
 std::string format_report(const nlohmann::json& s) {

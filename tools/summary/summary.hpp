@@ -2,14 +2,42 @@
 // summary.json of a run (ARCHITECTURE.md section 8), computed from the run's LCM logs alone,
 // so both hosts are summarised by the same code from the same evidence.
 
+#include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <memory>
 #include <string>
 
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
 
 namespace forehand::tools {
+
+/// The figures of summary.json, tallied event by event: from the logs read back, or live from
+/// the in-process host's buses as the logs are written (the same events in the same order, so
+/// the same summary without reading the logs again).
+class RunTally {
+ public:
+  explicit RunTally(const mission::Mission& m);
+  ~RunTally();
+  RunTally(const RunTally&) = delete;
+  RunTally& operator=(const RunTally&) = delete;
+
+  /// One event of `community`'s bus (a vessel or "shoreside"), in its log's order.
+  void add(const std::string& community, const lcm::LogEvent& ev);
+  /// The summary, with `warnings` (e.g. damaged logs) and the tally's own.
+  nlohmann::json summary(const std::string& host, nlohmann::json warnings) const;
+
+ private:
+  struct Shore;
+  struct Vessel;
+  const mission::Mission& m_;
+  std::unique_ptr<Shore> shore_;
+  std::map<std::string, std::unique_ptr<Vessel>> vessels_;
+  Vessel* last_ = nullptr;  // the community of the previous event: most events follow their kin
+  std::string last_name_;
+};
 
 /// Reads logs/<vessel>.lcmlog for every vessel and builds the summary. A missing or damaged
 /// log gives a "warnings" entry and the figures of whatever could be read.

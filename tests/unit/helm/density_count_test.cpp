@@ -96,8 +96,10 @@ TEST(DensityCountBehavior, SpeedOnlyObjectiveFromTheTable) {
   DensityCountBehavior b(batch6());
   Drive drive({420, -75});
   drive.ctx.pos = {-100, -75};  // 160 m before the lane
-  const auto grid = b.run(drive.ctx);
-  ASSERT_TRUE(grid);
+  const auto of = b.run(drive.ctx);
+  ASSERT_TRUE(of);
+  EXPECT_TRUE(of->separable());
+  const auto grid = std::optional<ivp::Grid>(of->grid());
   ASSERT_EQ(grid->rows(), 360);
   ASSERT_EQ(grid->cols(), 26);
   // Constant along course; speeds up to 2.5 m/s meet two contacts (60), faster ones none (100).

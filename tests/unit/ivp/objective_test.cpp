@@ -166,7 +166,7 @@ TEST(IvpObjectiveSolve, ExactArgmax) {
 }
 
 TEST(IvpObjectiveSolve, FlatTieGoesToHighestIndex) {
-  const Decision r = solve(kSmall, {{"a", 1, Grid::Constant(4, 2, 7)}});
+  const Decision r = solve(kSmall, {{"a", 1, Grid(Grid::Constant(4, 2, 7))}});
   EXPECT_EQ(r.course_index, 3);
   EXPECT_EQ(r.speed_index, 1);
 }
@@ -175,8 +175,8 @@ TEST(IvpObjectiveSolve, TieBreakIsCourseMajor) {
   // Flattened course-major, (1,1) is 1*2+1 = 3 and (2,0) is 2*2+0 = 4: (2,0) wins. Speed-major
   // flattening would have picked (1,1).
   const Grid g = spike(1, 1, 80) + spike(2, 0, 80);
-  const Decision ab = solve(kSmall, {{"a", 1, g}, {"b", 1, Grid::Zero(4, 2)}});
-  const Decision ba = solve(kSmall, {{"b", 1, Grid::Zero(4, 2)}, {"a", 1, g}});
+  const Decision ab = solve(kSmall, {{"a", 1, g}, {"b", 1, Grid(Grid::Zero(4, 2))}});
+  const Decision ba = solve(kSmall, {{"b", 1, Grid(Grid::Zero(4, 2))}, {"a", 1, g}});
   EXPECT_EQ(ab.course_index, 2);
   EXPECT_EQ(ab.speed_index, 0);
   EXPECT_EQ(ba.course_index, ab.course_index);
@@ -213,6 +213,56 @@ TEST(IvpObjectiveSolve, FastArgmaxMatchesTheCellByCellRule) {
   EXPECT_TRUE(r.ok);
   EXPECT_EQ(r.course_index, 2);  // NaN cells are skipped
   EXPECT_EQ(r.speed_index, 1);
+}
+
+TEST(IvpObjectiveCouple, PartsSumToTheCoupledGrid) {
+  const Line c = line({0, 10, 20, 10});
+  for (const Line& s : {line({0, 4}), line({3, 3})}) {
+    const Grid want = couple(kSmall, c, s, 50);
+    const Function f = couple_parts(c, s, 50);
+    ASSERT_TRUE(f.separable());
+    EXPECT_LT((f.grid() - want).abs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(IvpObjectiveSolve, SeparableFunctionsGiveTheGridAnswer) {
+  // Separable functions on a coarse lattice (many ties, exact sums): solved line by line they
+  // give the same point and utility as the same functions handed over as grids, with the same
+  // weights and the normalisation of a range above 100.
+  const Domain d;
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> level(0, 4);
+  auto lattice = [&](int n, double step) {
+    Line v(n);
+    for (int i = 0; i < n; ++i) v(i) = step * level(rng);
+    return v;
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    const Separable a{lattice(d.course.n, 25), lattice(d.speed.n, 25)};  // range up to 200: normalised
+    const Separable b = speed_only(d, lattice(d.speed.n, 10));
+    const Separable c{lattice(d.course.n, 5), Line::Zero(d.speed.n)};
+    const std::vector<Objective> parts{{"a", 2, a}, {"b", 1, b}, {"c", 4, c}};
+    const std::vector<Objective> grids{{"a", 2, Function(a).grid()}, {"b", 1, Function(b).grid()}, {"c", 4, Function(c).grid()}};
+    const Decision fast = solve(d, parts);
+    const Decision full = solve(d, grids);
+    ASSERT_TRUE(fast.ok);
+    ASSERT_EQ(fast.course_index, full.course_index) << "trial " << trial;
+    ASSERT_EQ(fast.speed_index, full.speed_index) << "trial " << trial;
+    ASSERT_NEAR(fast.utility, full.utility, 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(IvpObjectiveSolve, SeparableAndGridFunctionsMix) {
+  // A grid function (a spike) beside a separable one: the sum is not separable, and the spike wins.
+  const Grid spike_at = spike(1, 0, 100);
+  const Separable flat_ish{line({0, 10, 20, 30}), line({0, 5})};
+  const Decision r = solve(kSmall, {{"spike", 1, spike_at}, {"wpt", 1, flat_ish}});
+  EXPECT_EQ(r.course_index, 1);
+  EXPECT_EQ(r.speed_index, 0);
+  EXPECT_NEAR(r.utility, 110, 1e-9);
+  const Decision alone = solve(kSmall, {{"wpt", 1, flat_ish}});
+  EXPECT_EQ(alone.course_index, 3);
+  EXPECT_EQ(alone.speed_index, 1);
 }
 
 struct TradeCase {

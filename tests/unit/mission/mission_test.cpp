@@ -103,6 +103,32 @@ INSTANTIATE_TEST_SUITE_P(
                 "  - name: a\n"
                 "    prot: 7601\n",
                 4, "vessels[0].prot", "unknown key", "name, type, group, length, port, start, sim, pid, helm"},
+        BadCase{"unknown_app_in_apps", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    apps: [sim, pid, helm, densty]\n",
+                4, "vessels[0].apps", "unknown app 'densty'", "a list of sim, pid, helm, density, bridge (sim required)"},
+        BadCase{"apps_without_sim", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    apps: [pid, helm]\n",
+                4, "vessels[0].apps", "a vessel needs its simulator (sim)", "a list of sim, pid, helm, density, bridge"},
+        BadCase{"app_named_twice", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    apps:\n"
+                "      - sim\n"
+                "      - sim\n",
+                6, "vessels[0].apps", "app 'sim' named twice", "a list of sim"},
+        BadCase{"apps_not_a_list", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    apps: sim\n",
+                4, "vessels[0].apps", "expected a list of app kinds", "a list of sim"},
         BadCase{"duration_not_a_number", Stage::parse,
                 "name: t\n"
                 "duration: \"abc\"\n"
@@ -396,6 +422,22 @@ TEST(MissionChoices, DescribeAndContains) {
   const Choices with_empty{{"", "RETURN"}};
   EXPECT_EQ(with_empty.describe(), "one of \"\" | RETURN");
   EXPECT_TRUE(with_empty.contains(""));
+}
+
+TEST(VesselApps, AppsListPicksTheVesselsProcessGroupInTheFixedOrder) {
+  const Mission m = parse_mission(
+      "name: t\n"
+      "vessels:\n"
+      "  - name: a\n"
+      "  - name: b\n"
+      "    apps: [bridge, sim, helm, pid]\n",
+      "apps.yaml");
+  std::vector<std::string> all, b;
+  for (const auto* i : vehicles::vessel_apps(m, m.vessels[0])) all.push_back(i->kind);
+  for (const auto* i : vehicles::vessel_apps(m, m.vessels[1])) b.push_back(i->kind);
+  EXPECT_EQ(all, (std::vector<std::string>{"sim", "pid", "helm", "density", "bridge"}));
+  EXPECT_EQ(b, (std::vector<std::string>{"sim", "pid", "helm", "bridge"}));
+  EXPECT_NO_THROW(vehicles::validate_vessels(m));
 }
 
 }  // namespace

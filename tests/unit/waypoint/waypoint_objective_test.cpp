@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -101,6 +102,23 @@ TEST(WaypointObjective, ZeroSpeedPeaksAtStop) {
 TEST(WaypointObjective, RejectsBadInputs) {
   EXPECT_THROW(waypoint_objective(kDomain, Vec2(0, 0), 0, Vec2(1, 0), -1), std::invalid_argument);
   EXPECT_THROW(waypoint_objective(kDomain, Vec2(0, 0), std::nan(""), Vec2(1, 0), 1), std::invalid_argument);
+}
+
+TEST(WaypointParts, SeparableFormPicksTheGridsPoint) {
+  // The behavior hands the helm the separable form; solved line by line it must pick what the
+  // grid gives (a different cell only on an exact tie, at the same utility).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> pos(-300, 300), hdg(0, 360), spd(0, 6);
+  int same = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vec2 own(pos(rng), pos(rng)), track(pos(rng), pos(rng));
+    const double h = hdg(rng), v = spd(rng);
+    const ivp::Decision grid = best(waypoint_objective(kDomain, own, h, track, v));
+    const ivp::Decision parts = ivp::solve(kDomain, {{"waypoint", 100, waypoint_parts(kDomain, own, h, track, v)}});
+    ASSERT_NEAR(parts.utility, grid.utility, 1e-9) << "trial " << trial;
+    same += parts.course_index == grid.course_index && parts.speed_index == grid.speed_index;
+  }
+  EXPECT_GE(same, 495);
 }
 
 }  // namespace

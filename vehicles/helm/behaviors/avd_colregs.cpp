@@ -47,7 +47,7 @@ void AvdColregsConfig::finish() {
 AvdColregsBehavior::AvdColregsBehavior(const AvdColregsConfig& config, std::string contact)
     : Behavior(instance_common(config, contact)), contact_(std::move(contact)), avd_(config.params) {}
 
-std::optional<ivp::Grid> AvdColregsBehavior::run(const HelmContext& ctx) {
+std::optional<ivp::Function> AvdColregsBehavior::run(const HelmContext& ctx) {
   error_.clear();
   last_ = {};
   if (completed_) return std::nullopt;

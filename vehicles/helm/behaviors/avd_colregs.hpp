@@ -57,7 +57,7 @@ class AvdColregsBehavior : public Behavior {
   /// An instance for `contact`, named template name + contact. The config must be finish()ed.
   AvdColregsBehavior(const AvdColregsConfig& config, std::string contact);
 
-  std::optional<ivp::Grid> run(const HelmContext& ctx) override;
+  std::optional<ivp::Function> run(const HelmContext& ctx) override;
   bool just_completed() override;
   double priority() const override { return last_.pwt; }
   void status(std::vector<std::string>& lines) const override;

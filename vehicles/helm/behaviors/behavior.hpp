@@ -66,7 +66,7 @@ class Behavior {
   virtual ~Behavior() = default;
 
   /// One iteration while the mode condition holds; nullopt = nothing to contribute.
-  virtual std::optional<ivp::Grid> run(const HelmContext& ctx) = 0;
+  virtual std::optional<ivp::Function> run(const HelmContext& ctx) = 0;
   /// The mode condition turned false after running.
   virtual void on_idle() {}
   /// True once, in the iteration where the behavior completed.

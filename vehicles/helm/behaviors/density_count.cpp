@@ -28,7 +28,7 @@ DensityCountBehavior::DensityCountBehavior(DensityCountConfig config)
         }
       }()) {}
 
-std::optional<ivp::Grid> DensityCountBehavior::run(const HelmContext& ctx) {
+std::optional<ivp::Function> DensityCountBehavior::run(const HelmContext& ctx) {
   pos_ = ctx.pos;
   have_points_ = false;
   dist_.reset();
@@ -103,7 +103,7 @@ std::optional<ivp::Grid> DensityCountBehavior::run(const HelmContext& ctx) {
   Eigen::Index best = 0;
   best_utility_ = speed_values.maxCoeff(&best);
   best_speed_ = ctx.domain->speed.value(static_cast<int>(best));
-  return ivp::from_speed(*ctx.domain, speed_values);
+  return ivp::speed_only(*ctx.domain, speed_values);
 }
 
 void DensityCountBehavior::status(std::vector<std::string>& lines) const {

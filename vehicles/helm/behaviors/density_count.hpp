@@ -46,7 +46,7 @@ class DensityCountBehavior : public Behavior {
   /// Throws std::invalid_argument when the polygon is not a convex polygon.
   explicit DensityCountBehavior(DensityCountConfig config);
 
-  std::optional<ivp::Grid> run(const HelmContext& ctx) override;
+  std::optional<ivp::Function> run(const HelmContext& ctx) override;
   void status(std::vector<std::string>& lines) const override;
   std::vector<Visual> visuals() const override;
 

@@ -20,7 +20,7 @@ double StationKeepBehavior::speed_at(double d) const {
   return config_.outer_speed * (d - config_.inner_radius) / (config_.outer_radius - config_.inner_radius);
 }
 
-std::optional<ivp::Grid> StationKeepBehavior::run(const HelmContext& ctx) {
+std::optional<ivp::Function> StationKeepBehavior::run(const HelmContext& ctx) {
   if (!active_) {
     active_ = true;
     station_ = config_.center_activate ? ctx.pos : config_.point;
@@ -31,11 +31,11 @@ std::optional<ivp::Grid> StationKeepBehavior::run(const HelmContext& ctx) {
   const ivp::Line spd = ivp::zaic_peak(d.speed, {speed, 0, 1.0, 0, 0, 100, false});
   if (speed == 0.0) {
     // Inside the inner radius the course does not matter: a speed-only preference for stopping.
-    return ivp::from_speed(d, spd);
+    return ivp::speed_only(d, spd);
   }
   const double crs_summit = geom::bearing(ctx.pos, station_);
   const ivp::Line crs = ivp::zaic_peak(d.course, {crs_summit, 0, 180, 0, 0, 100, true});
-  return ivp::couple(d, crs, spd, 50);
+  return ivp::couple_parts(crs, spd, 50);
 }
 
 void StationKeepBehavior::on_idle() { active_ = false; }

@@ -33,7 +33,7 @@ class StationKeepBehavior : public Behavior {
  public:
   explicit StationKeepBehavior(StationKeepConfig config);
 
-  std::optional<ivp::Grid> run(const HelmContext& ctx) override;
+  std::optional<ivp::Function> run(const HelmContext& ctx) override;
   void on_idle() override;
   void status(std::vector<std::string>& lines) const override;
   std::vector<Visual> visuals() const override;

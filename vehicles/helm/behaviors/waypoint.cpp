@@ -38,7 +38,7 @@ waypoint::WaypointParams resolve(WaypointConfig& c, const geom::Vec2& home) {
 WaypointBehavior::WaypointBehavior(WaypointConfig config, const geom::Vec2& home)
     : Behavior(config.common), config_(config), engine_(resolve(config_, home)) {}
 
-std::optional<ivp::Grid> WaypointBehavior::run(const HelmContext& ctx) {
+std::optional<ivp::Function> WaypointBehavior::run(const HelmContext& ctx) {
   running_ = true;
   const waypoint::Progress progress = engine_.update(ctx.pos);
   if (progress != waypoint::Progress::running) ++reached_total_;
@@ -50,7 +50,7 @@ std::optional<ivp::Grid> WaypointBehavior::run(const HelmContext& ctx) {
   }
   last_track_ = engine_.track_point(ctx.pos);
   const double speed = std::min(leg_speed(), ctx.domain->speed.high);
-  return waypoint::waypoint_objective(*ctx.domain, ctx.pos, ctx.heading, last_track_, speed);
+  return waypoint::waypoint_parts(*ctx.domain, ctx.pos, ctx.heading, last_track_, speed);
 }
 
 bool WaypointBehavior::just_completed() {

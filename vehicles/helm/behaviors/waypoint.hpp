@@ -45,7 +45,7 @@ class WaypointBehavior : public Behavior {
   /// Throws std::invalid_argument naming the bad parameter.
   WaypointBehavior(WaypointConfig config, const geom::Vec2& home);
 
-  std::optional<ivp::Grid> run(const HelmContext& ctx) override;
+  std::optional<ivp::Function> run(const HelmContext& ctx) override;
   bool just_completed() override;
   void on_idle() override;
   void status(std::vector<std::string>& lines) const override;
