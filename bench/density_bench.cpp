@@ -4,6 +4,7 @@
 // contacts, the full 360 x 26 course x speed sweep with 100 contacts, and the density app's peak
 // memory with 1000 contacts. The ratios (of CPU time, so a busy machine disturbs them less) are printed after the runs.
 #include <benchmark/benchmark.h>
+#include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 #include <sys/resource.h>
 
@@ -64,6 +65,23 @@ void BM_DensitySweep(benchmark::State& state) {
   state.counters["cells"] = d.size();
 }
 BENCHMARK(BM_DensitySweep)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// What the density app adds to a sweep when its sweep is on: packing DENSITY_SWEEP and encoding it.
+void BM_DensitySweepMessage(benchmark::State& state) {
+  const auto contacts = lane_contacts(100);
+  const ivp::Domain d;
+  density::SweepParams p;
+  p.range_limit = kRange;
+  const density::Sweep s = density::sweep(d, kOwn, contacts, p);
+  std::vector<uint8_t> buf;
+  for (auto _ : state) {
+    const fhmsg::density_sweep_t m = vehicles::DensityApp::sweep_message("nelson", 1, kOwn, d, p, s, 100);
+    buf.resize(static_cast<size_t>(m.getEncodedSize()));
+    benchmark::DoNotOptimize(m.encode(buf.data(), 0, static_cast<int>(buf.size())));
+  }
+  state.counters["bytes"] = static_cast<double>(buf.size());
+}
+BENCHMARK(BM_DensitySweepMessage)->Unit(benchmark::kMicrosecond);
 
 // Keeps each run's mean wall time per iteration for the ratio table.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -1,5 +1,6 @@
 #include "vehicles/density/density_app.hpp"
 
+#include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/density_t.hpp>
 #include <fhmsg/nav_t.hpp>
 
@@ -10,6 +11,7 @@
 
 #include "clock/clock.hpp"
 #include "mission/yaml_fields.hpp"
+#include "vehicles/density/sweep_report.hpp"
 
 namespace forehand::vehicles {
 
@@ -30,7 +32,11 @@ std::string trimmed(double v) {
 
 DensityConfig read_config(const mission::Mission& m, const mission::VesselSpec& v) {
   return mission::read_checked_block(
-      v.density, m.file, v.path + ".density", DensityConfig{}, [](DensityConfig& c) { counter_params(c); },
+      v.density, m.file, v.path + ".density", DensityConfig{}, [](DensityConfig& c) {
+        counter_params(c);
+        sweep_params(c);
+        sweep_domain(c);
+      },
       "see forehand-density --example");
 }
 
@@ -48,8 +54,41 @@ density::CounterParams counter_params(const DensityConfig& c) {
   return p;
 }
 
+ivp::Domain sweep_domain(const DensityConfig& c) {
+  ivp::Domain d;
+  const auto axis = [](const char* prefix, double lo, double hi, double step) {
+    try {
+      return ivp::Axis::from_step(prefix, lo, hi, step);
+    } catch (const std::invalid_argument& e) {
+      // e.g. "sweep_course_step: step must divide high - low exactly"
+      const std::string what = e.what();
+      const std::string key = std::string(prefix) + (what.find("high must") != std::string::npos ? "_max" : "_step");
+      throw std::invalid_argument(key + what.substr(what.find(':')));
+    }
+  };
+  d.course = axis("sweep_course", c.sweep_course_min, c.sweep_course_max, c.sweep_course_step);
+  d.speed = axis("sweep_speed", c.sweep_speed_min, c.sweep_speed_max, c.sweep_speed_step);
+  return d;
+}
+
+density::SweepParams sweep_params(const DensityConfig& c) {
+  density::SweepParams p;
+  p.range_limit = c.range_limit;
+  p.distance = c.sweep_distance;
+  p.max_time = c.sweep_max_time;
+  p.utility = c.utility;
+  try {
+    density::validate(p);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    throw std::invalid_argument(what.rfind("distance", 0) == 0 || what.rfind("max_time", 0) == 0 ? "sweep_" + what : what);
+  }
+  return p;
+}
+
 DensityApp::DensityApp(const mission::VesselSpec& vessel, DensityConfig config)
-    : App(vessel.name), config_(std::move(config)), counter_(counter_params(config_)) {}
+    : App(vessel.name), config_(std::move(config)), counter_(counter_params(config_)),
+      sweep_domain_(vehicles::sweep_domain(config_)), sweep_params_(vehicles::sweep_params(config_)) {}
 
 void DensityApp::on_attach(app::Bus& bus) {
   bus.subscribe<fhmsg::nav_t>("NAV", [this](const fhmsg::nav_t& n) {
@@ -81,6 +120,7 @@ void DensityApp::on_visual(const fhmsg::visual_t& v) {
 }
 
 void DensityApp::iterate(double now) {
+  iter_time_ = now;
   for (auto it = contacts_.begin(); it != contacts_.end();) {
     if (now - it->second.heard > config_.contact_max_age) {
       it = contacts_.erase(it);
@@ -93,22 +133,25 @@ void DensityApp::iterate(double now) {
     idle_reason_ = "no NAV yet";
     return;
   }
+  // Each contact dead-reckoned from its report to now: the transit starts now for everyone.
+  std::vector<density::ContactState> states;
+  states.reserve(contacts_.size());
+  std::vector<std::string> names;
+  names.reserve(contacts_.size());
+  for (const auto& [name, c] : contacts_) {
+    const double dt = std::max(0.0, now - c.heard);
+    const geom::Vec2 p = geom::Vec2{c.report.x, c.report.y} + geom::velocity(c.report.heading, c.report.speed) * dt;
+    states.push_back({p, c.report.heading, std::max(0.0, c.report.speed)});
+    names.push_back(name);
+  }
+  // 1e-9: a period that is a multiple of the iteration interval is not skipped by rounding.
+  if (sweep_on() && (sweep_time_ < 0 || now - sweep_time_ >= config_.sweep_period - 1e-9)) publish_sweep(now, states);
   if (!goal_) {
     idle_reason_ = "no goal: no VISUAL '" + config_.goal_label + "' from the helm yet";
     return;
   }
   idle_reason_.clear();
-
-  // Each contact dead-reckoned from its report to now: the transit starts now for everyone.
-  std::vector<density::ContactState> states;
-  states.reserve(contacts_.size());
-  names_.clear();
-  for (const auto& [name, c] : contacts_) {
-    const double dt = std::max(0.0, now - c.heard);
-    const geom::Vec2 p = geom::Vec2{c.report.x, c.report.y} + geom::velocity(c.report.heading, c.report.speed) * dt;
-    states.push_back({p, c.report.heading, std::max(0.0, c.report.speed)});
-    names_.push_back(name);
-  }
+  names_ = std::move(names);
   last_ = counter_.count(own_, *goal_, states);
   last_time_ = now;
 
@@ -134,6 +177,46 @@ void DensityApp::iterate(double now) {
   d.num_contacts = static_cast<int32_t>(states.size());
   bus().publish("DENSITY", d);
   ++published_;
+}
+
+void DensityApp::publish_sweep(double now, const std::vector<density::ContactState>& states) {
+  sweep_ = density::sweep(sweep_domain_, own_, states, sweep_params_);
+  sweep_time_ = now;
+  bus().publish("DENSITY_SWEEP", sweep_message(node(), now, own_, sweep_domain_, sweep_params_, *sweep_,
+                                               static_cast<int>(states.size())));
+  ++sweeps_published_;
+}
+
+fhmsg::density_sweep_t DensityApp::sweep_message(const std::string& vessel, double now, const geom::Vec2& own,
+                                                 const ivp::Domain& d, const density::SweepParams& p,
+                                                 const density::Sweep& s, int num_contacts) {
+  fhmsg::density_sweep_t m;
+  m.utime = clock::to_utime(now);
+  m.vessel = vessel;
+  m.range_limit = p.range_limit;
+  m.distance = p.distance;
+  m.max_time = p.max_time;
+  m.own_x = own.x();
+  m.own_y = own.y();
+  m.course_min = d.course.low;
+  m.course_step = d.course.delta();
+  m.n_course = d.course.n;
+  m.speed_min = d.speed.low;
+  m.speed_step = d.speed.delta();
+  m.n_speed = d.speed.n;
+  m.num_cells = d.size();
+  m.peak.reserve(static_cast<size_t>(m.num_cells));
+  m.utility.reserve(static_cast<size_t>(m.num_cells));
+  m.min_range.reserve(static_cast<size_t>(m.num_cells));
+  for (int i = 0; i < d.course.n; ++i) {  // course-major, as documented in density_sweep_t.lcm
+    for (int j = 0; j < d.speed.n; ++j) {
+      m.peak.push_back(static_cast<int16_t>(std::min(s.peak(i, j), 32767)));
+      m.utility.push_back(static_cast<float>(s.utility(i, j)));
+      m.min_range.push_back(s.closest(i, j) >= 0 ? static_cast<float>(s.min_range(i, j)) : -1.0f);
+    }
+  }
+  m.num_contacts = num_contacts;
+  return m;
 }
 
 std::string DensityApp::density_count_string(const std::vector<density::SpeedCount>& t) {
@@ -170,6 +253,11 @@ void DensityApp::report(app::Report& out) const {
       L.push_back(buf);
     }
   }
+  if (sweep_on()) {
+    SweepReportInput in{sweep_domain_, sweep_ ? &*sweep_ : nullptr, config_.sweep_period, sweep_params_.distance,
+                        sweep_params_.max_time, sweep_time_, iter_time_, own_heading_, own_speed_, sweeps_published_};
+    append_sweep_report(in, L);
+  }
   if (!idle_reason_.empty()) {
     L.push_back("idle: " + idle_reason_);
     return;
@@ -199,7 +287,10 @@ const app::AppInfo& DensityApp::info() {
        {"VISUAL", "fhmsg.visual_t", "the helm's goal: the point labelled goal_label",
         "source=waypt_transit label=next_point kind=point xs=[420] ys=[-75]"}},
       {{"DENSITY", "fhmsg.density_t", "per speed: peak, utility, min range, closest contact, at rate",
-        "method=exact range_limit=70 speeds=[0.1..5] peak=[0,..,2] utility=[100,..,60]"}},
+        "method=exact range_limit=70 speeds=[0.1..5] peak=[0,..,2] utility=[100,..,60]"},
+       {"DENSITY_SWEEP", "fhmsg.density_sweep_t",
+        "per course x speed cell: peak, utility, min range; every sweep_period s when sweep_period > 0 (off by default)",
+        "n_course=360 n_speed=26 peak=[0,..,3] utility=[100,..,40]"}},
       [](std::ostream& os) {
         os << "vessels:\n  - name: nelson\n    port: 7601\n    density:\n";
         mission::print_example(os, 6, DensityConfig{});

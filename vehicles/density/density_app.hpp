@@ -9,7 +9,12 @@
 // waypoint behaviors when it changes) is the goal, as the thesis app took VIEW_POINT. An erase
 // (active = false) from the behavior that set the goal clears it. Without NAV or a goal nothing
 // is published, and the report says why.
+//
+// With sweep_period > 0 it also sweeps the whole course x speed domain (density::sweep) every
+// sweep_period seconds (at the first iteration at least that long after the last) and publishes
+// it on DENSITY_SWEEP; a sweep needs NAV but no goal.
 
+#include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 #include <fhmsg/visual_t.hpp>
 
@@ -20,6 +25,7 @@
 
 #include "app/app.hpp"
 #include "density/counter.hpp"
+#include "density/sweep.hpp"
 #include "vehicles/density/density_config.hpp"
 
 namespace forehand::vehicles {
@@ -37,10 +43,18 @@ class DensityApp : public app::App {
   /// The last table computed (empty before the first).
   const std::vector<density::SpeedCount>& last() const { return last_; }
   size_t contacts() const { return contacts_.size(); }
+  /// The last sweep (nullopt before the first, or with the sweep off) and its domain.
+  const std::optional<density::Sweep>& last_sweep() const { return sweep_; }
+  const ivp::Domain& sweep_domain() const { return sweep_domain_; }
+  bool sweep_on() const { return config_.sweep_period > 0; }
 
   /// MOOS-style strings of a table: "0.1:0,0.2:1,..." (peaks) and "0.1:100,0.2:80,..." (utilities).
   static std::string density_count_string(const std::vector<density::SpeedCount>& t);
   static std::string density_util_string(const std::vector<density::SpeedCount>& t);
+  /// The DENSITY_SWEEP message of a sweep over `d` from `own` at mission time `now`.
+  static fhmsg::density_sweep_t sweep_message(const std::string& vessel, double now, const geom::Vec2& own,
+                                              const ivp::Domain& d, const density::SweepParams& p,
+                                              const density::Sweep& s, int num_contacts);
 
  protected:
   void on_attach(app::Bus& bus) override;
@@ -52,6 +66,7 @@ class DensityApp : public app::App {
   };
   void on_node_report(const fhmsg::node_report_t& r);
   void on_visual(const fhmsg::visual_t& v);
+  void publish_sweep(double now, const std::vector<density::ContactState>& states);
 
   DensityConfig config_;
   density::DensityCounter counter_;
@@ -67,6 +82,12 @@ class DensityApp : public app::App {
   int64_t published_ = 0;
   int64_t expired_ = 0;
   std::string idle_reason_ = "not iterated yet";
+  ivp::Domain sweep_domain_;
+  density::SweepParams sweep_params_;
+  std::optional<density::Sweep> sweep_;
+  double iter_time_ = -1;   // mission time of the last iteration
+  double sweep_time_ = -1;  // mission time of the last sweep
+  int64_t sweeps_published_ = 0;
 };
 
 }  // namespace forehand::vehicles

@@ -3,6 +3,8 @@
 #include <string>
 
 #include "density/counter.hpp"
+#include "density/sweep.hpp"
+#include "ivp/domain.hpp"
 #include "mission/fields.hpp"
 
 namespace forehand::vehicles {
@@ -18,6 +20,13 @@ struct DensityConfig {
   double contact_max_age = 30;       // s: a contact not heard from for longer is dropped
   std::string goal_label = "next_point";  // VISUAL label whose point is the goal
   density::UtilityParams utility;
+  // The optional course x speed sweep (DENSITY_SWEEP), off by default: batch runs need not pay
+  // for it. The domain defaults to the helm's (helm.domain), so the helm can use it as is.
+  double sweep_period = 0;           // s between sweeps, 0 = off
+  double sweep_distance = 500;       // m each simulated run goes
+  double sweep_max_time = 600;       // s, the longest simulated run
+  double sweep_course_min = 0, sweep_course_max = 359, sweep_course_step = 1;  // degrees
+  double sweep_speed_min = 0, sweep_speed_max = 5, sweep_speed_step = 0.2;     // m/s
 };
 
 template <class V>
@@ -36,9 +45,24 @@ void visit(V& v, DensityConfig& c) {
   v("floor", c.utility.floor, "lowest utility");
   v("scale_with_contacts", c.utility.scale_with_contacts,
     "shrink the penalty to (max_utility - floor) / contacts when contacts x penalty would pass the floor");
+  v("sweep_period", c.sweep_period, "seconds between course x speed sweeps published on DENSITY_SWEEP, 0 = off",
+    Limits::at_least(0));
+  v("sweep_distance", c.sweep_distance, "each swept run goes this far along its course, metres", Limits::above(0));
+  v("sweep_max_time", c.sweep_max_time, "... but never longer than this (speed 0 waits this long), seconds",
+    Limits::above(0));
+  v("sweep_course_min", c.sweep_course_min, "lowest swept course, degrees (as helm.domain)", Limits::between(0, 359));
+  v("sweep_course_max", c.sweep_course_max, "highest swept course, degrees", Limits::between(0, 359));
+  v("sweep_course_step", c.sweep_course_step, "swept course step, degrees", Limits{0, 90, true, false});
+  v("sweep_speed_min", c.sweep_speed_min, "lowest swept speed, m/s", Limits::at_least(0));
+  v("sweep_speed_max", c.sweep_speed_max, "highest swept speed, m/s", Limits{0, 50, true, false});
+  v("sweep_speed_step", c.sweep_speed_step, "swept speed step, m/s", Limits{0, 10, true, false});
 }
 
 /// The counter parameters of a density block; throws std::invalid_argument naming the field.
 density::CounterParams counter_params(const DensityConfig& c);
+
+/// The swept domain and run parameters; throws std::invalid_argument naming the key.
+ivp::Domain sweep_domain(const DensityConfig& c);
+density::SweepParams sweep_params(const DensityConfig& c);
 
 }  // namespace forehand::vehicles

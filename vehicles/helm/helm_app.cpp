@@ -88,6 +88,9 @@ void HelmApp::on_attach(app::Bus& bus) {
   bus.subscribe<fhmsg::density_t>("DENSITY", [this](const fhmsg::density_t& d) {
     if (d.vessel == node()) density_ = d;
   });
+  bus.subscribe<fhmsg::density_sweep_t>("DENSITY_SWEEP", [this](const fhmsg::density_sweep_t& d) {
+    if (d.vessel == node()) density_sweep_ = d;
+  });
 }
 
 bool HelmApp::apply(const std::string& verb) {
@@ -194,6 +197,8 @@ void HelmApp::iterate(double now) {
   ctx_.now = now;
   ctx_.density = density_ ? &*density_ : nullptr;
   if (density_) ctx_.density_age = now - static_cast<double>(density_->utime) * 1e-6;
+  ctx_.density_sweep = density_sweep_ ? &*density_sweep_ : nullptr;
+  if (density_sweep_) ctx_.density_sweep_age = now - static_cast<double>(density_sweep_->utime) * 1e-6;
   active_.clear();
   if (nav_ok_) track_contacts(now);
   std::string reason = "clear";
@@ -348,6 +353,8 @@ const app::AppInfo& HelmApp::info() {
         "mission_id=alpha target=all verb=DEPLOY sequence=1"},
        {"DENSITY", "fhmsg.density_t", "predicted density per speed, for density_count behaviors",
         "vessel=nelson speeds=[0.1..5] utility=[100,..,60]"},
+       {"DENSITY_SWEEP", "fhmsg.density_sweep_t", "predicted density per course x speed, for density_count use_sweep",
+        "vessel=nelson n_course=360 n_speed=26 utility=[100,..,40]"},
        {"NODE_REPORT", "fhmsg.node_report_t", "other vessels relayed by shoreside comms: the contacts avd_colregs templates spawn for",
         "name=abe group=contacts x=80 y=20 heading=180 speed=1.6"}},
       {{"DESIRED", "fhmsg.desired_t", "decision every iteration (allstop=true when not driving)", "heading=90 speed=2 allstop=false"},

@@ -6,6 +6,7 @@
 // ACTIVE:RETURNING (RETURN) or ACTIVE:STATION-KEEPING (STATION); ALLSTOP parks the helm.
 
 #include <fhmsg/command_t.hpp>
+#include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/density_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 
@@ -74,6 +75,7 @@ class HelmApp : public app::App {
   double start_time_ = -1;
   HelmContext ctx_;
   std::optional<fhmsg::density_t> density_;  // the latest DENSITY for this vessel
+  std::optional<fhmsg::density_sweep_t> density_sweep_;  // the latest DENSITY_SWEEP for this vessel
   std::string allstop_ = "clear";
   int empty_iterations_ = 0;
   std::vector<std::string> active_;

@@ -2,6 +2,7 @@
 // The helm's behavior interface. A behavior runs while its mode condition holds and returns an
 // objective over the helm's course x speed grid, or nothing when it has nothing to say.
 
+#include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/density_t.hpp>
 
 #include <limits>
@@ -27,6 +28,10 @@ struct HelmContext {
   /// The latest DENSITY for this vessel (nullptr before the first) and its age, mission seconds.
   const fhmsg::density_t* density = nullptr;
   double density_age = std::numeric_limits<double>::infinity();
+  /// The latest DENSITY_SWEEP for this vessel (nullptr before the first; the density app sends
+  /// none unless its sweep is on) and its age, mission seconds.
+  const fhmsg::density_sweep_t* density_sweep = nullptr;
+  double density_sweep_age = std::numeric_limits<double>::infinity();
   /// Other vessels as the helm tracks them (relayed NODE_REPORTs); nullptr when not tracked.
   const contacts::ContactLedger* contacts = nullptr;
 };

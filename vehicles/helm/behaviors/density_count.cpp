@@ -1,5 +1,6 @@
 #include "vehicles/helm/behaviors/density_count.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -17,6 +18,47 @@ const char* to_string(DensityCountBehavior::Phase p) {
     case DensityCountBehavior::Phase::in_lane: return "in the lane";
   }
   return "?";
+}
+
+std::optional<ivp::Grid> sweep_objective(const fhmsg::density_sweep_t* s, double age, double max_age,
+                                         const ivp::Domain& d, std::string& why) {
+  char buf[160];
+  if (s == nullptr) {
+    why = "no DENSITY_SWEEP received (is the density app's sweep_period > 0?)";
+    return std::nullopt;
+  }
+  if (!(age <= max_age)) {
+    std::snprintf(buf, sizeof buf, "DENSITY_SWEEP stale (%.1f s old, max %.1f s)", age, max_age);
+    why = buf;
+    return std::nullopt;
+  }
+  const auto same = [](double a, double b) { return std::fabs(a - b) <= 1e-6; };
+  if (s->n_course != d.course.n || s->n_speed != d.speed.n || !same(s->course_min, d.course.low) ||
+      !same(s->speed_min, d.speed.low) || (d.course.n > 1 && !same(s->course_step, d.course.delta())) ||
+      (d.speed.n > 1 && !same(s->speed_step, d.speed.delta()))) {
+    std::snprintf(buf, sizeof buf, "DENSITY_SWEEP domain %d courses from %g step %g x %d speeds from %g step %g is not the helm's",
+                  s->n_course, s->course_min, s->course_step, s->n_speed, s->speed_min, s->speed_step);
+    why = buf;
+    return std::nullopt;
+  }
+  const size_t cells = static_cast<size_t>(d.size());
+  if (s->num_cells != d.size() || s->utility.size() != cells) {
+    why = "DENSITY_SWEEP has the wrong number of cells";
+    return std::nullopt;
+  }
+  ivp::Grid g(d.course.n, d.speed.n);
+  for (int i = 0; i < d.course.n; ++i) {
+    for (int j = 0; j < d.speed.n; ++j) {
+      const double u = s->utility[static_cast<size_t>(i * d.speed.n + j)];
+      if (!std::isfinite(u)) {
+        why = "DENSITY_SWEEP has a non-finite utility";
+        return std::nullopt;
+      }
+      g(i, j) = u;
+    }
+  }
+  why.clear();
+  return g;
 }
 
 DensityCountBehavior::DensityCountBehavior(DensityCountConfig config)
@@ -100,6 +142,17 @@ std::optional<ivp::Grid> DensityCountBehavior::run(const HelmContext& ctx) {
     return std::nullopt;
   }
   phase_ = Phase::planned;
+  from_sweep_ = false;
+  if (config_.use_sweep) {
+    if (auto g = sweep_objective(ctx.density_sweep, ctx.density_sweep_age, config_.max_sweep_age, *ctx.domain, sweep_note_)) {
+      Eigen::Index bi = 0, bj = 0;
+      best_utility_ = g->maxCoeff(&bi, &bj);
+      best_course_ = ctx.domain->course.value(static_cast<int>(bi));
+      best_speed_ = ctx.domain->speed.value(static_cast<int>(bj));
+      from_sweep_ = true;
+      return g;
+    }
+  }
   Eigen::Index best = 0;
   best_utility_ = speed_values.maxCoeff(&best);
   best_speed_ = ctx.domain->speed.value(static_cast<int>(best));
@@ -115,9 +168,14 @@ void DensityCountBehavior::status(std::vector<std::string>& lines) const {
                   activation_distance(), config_.transition_distance);
     s += buf;
   }
-  if (phase_ == Phase::planned) {
+  if (phase_ == Phase::planned && from_sweep_) {
+    std::snprintf(buf, sizeof buf, "; from DENSITY_SWEEP: best course %.0f speed %.2f m/s (utility %.0f)", best_course_,
+                  best_speed_, best_utility_);
+    s += buf;
+  } else if (phase_ == Phase::planned) {
     std::snprintf(buf, sizeof buf, "; best speed %.2f m/s (utility %.0f)", best_speed_, best_utility_);
     s += buf;
+    if (config_.use_sweep) s += "; speed only: " + sweep_note_;
   }
   lines.push_back(s);
 }
