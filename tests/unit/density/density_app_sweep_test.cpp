@@ -17,6 +17,7 @@
 #include "mission/mission.hpp"
 #include "vehicles/density/density_app.hpp"
 #include "vehicles/density/sweep_report.hpp"
+#include "vehicles/vessel_apps.hpp"
 
 namespace forehand::vehicles {
 namespace {
@@ -244,6 +245,27 @@ TEST(DensityAppSweep, ExampleListsTheSweepKeys) {
     EXPECT_NE(os.str().find(key), std::string::npos) << key << "\n" << os.str();
   const auto& pubs = DensityApp::info().publishes;
   EXPECT_TRUE(std::any_of(pubs.begin(), pubs.end(), [](const app::ChannelUse& c) { return c.channel == "DENSITY_SWEEP"; }));
+}
+
+TEST(DensityAppSweep, Batch6SweepMissionIsBatch6DensityWithTheSweepOn) {
+  const std::string dir = std::string(FOREHAND_SOURCE_DIR) + "/missions/thesis/";
+  const mission::Mission sweep = mission::load_mission(dir + "batch6_sweep.yaml");
+  const mission::Mission base = mission::load_mission(dir + "batch6_density.yaml");
+  validate_vessels(sweep);
+  ASSERT_EQ(sweep.vessels.size(), base.vessels.size());
+  const mission::VesselSpec& nelson = sweep.vessels[0];
+  EXPECT_EQ(nelson.density["sweep_period"].as<double>(), 2);
+  const YAML::Node dc = nelson.helm["behaviors"][1];
+  EXPECT_EQ(dc["type"].as<std::string>(), "density_count");
+  EXPECT_TRUE(dc["use_sweep"].as<bool>());
+  // The contacts are batch 6's, unchanged.
+  for (size_t i = 1; i < sweep.vessels.size(); ++i)
+    EXPECT_EQ(YAML::Dump(sweep.vessels[i].helm), YAML::Dump(base.vessels[i].helm)) << sweep.vessels[i].name;
+  // nelson's density app builds with the helm's default domain, so the helm can use the sweep.
+  const auto app = DensityApp::info().make(sweep, nelson);
+  const auto& d = dynamic_cast<const DensityApp&>(*app).sweep_domain();
+  EXPECT_EQ(d.course.n, ivp::Domain{}.course.n);
+  EXPECT_EQ(d.speed.n, ivp::Domain{}.speed.n);
 }
 
 }  // namespace
