@@ -2,7 +2,8 @@
 // with nelson's density app sweeping its helm's domain every 2 s and DensityCount's planned phase
 // using DENSITY_SWEEP (use_sweep). In the planned phase the helm's decision lies in a cell the
 // sweep predicts less crowded than straight on at the transit speed, nelson's minimum range to
-// the group is larger than the control's, and it still reaches its goal.
+// the group is larger than the control's, and it still reaches its goal. With use_sweep false
+// the sweep changes nothing: nelson's track is the same as without it, sample for sample.
 
 #include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
@@ -16,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "geom/angles.hpp"
 #include "host/inprocess_host.hpp"
@@ -27,7 +29,13 @@ namespace {
 
 const geom::Vec2 kGoal{420, -75};
 
-std::string mission_text(bool sweep_on) {
+struct Setup {
+  bool density_count = true;
+  bool sweep = true;      // density app publishes DENSITY_SWEEP
+  bool use_sweep = true;  // density_count uses it
+};
+
+std::string mission_text(const Setup& setup) {
   std::string s = std::string(R"(name: density_sweep_crossing
 shoreside:
   comms: {comms_range: 1000, critical_range: 30, stale_time: 5}
@@ -36,17 +44,17 @@ vessels:
     port: 7601
     start: {x: -200, y: -75, heading: 90}
     density: {range_limit: 70, contact_max_age: 10)") +
-                  (sweep_on ? ", sweep_period: 2" : "") + R"(}
+                  (setup.sweep ? ", sweep_period: 2" : "") + R"(}
     helm:
       start_deployed: true
       behaviors:
         - {type: waypoint, name: transit, mode: SURVEYING, points: [[420, -75]], speed: 2,
            capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}
 )";
-  if (sweep_on) {
+  if (setup.density_count) {
     s += R"(        - {type: density_count, name: density_count, pwt: 200, polygon: "60,90:110,90:110,-270:60,-270",
-           transition_distance: 20, transition_period: 120, transit_speed: 2, use_sweep: true, max_sweep_age: 5}
-)";
+           transition_distance: 20, transition_period: 120, transit_speed: 2, max_sweep_age: 5, use_sweep: )" +
+         std::string(setup.use_sweep ? "true" : "false") + "}\n";
   }
   // Three contacts heading south at 1.5 m/s, at y = -75 when nelson would be mid-lane at 2 m/s.
   const char* names[] = {"abe", "ben", "cal"};
@@ -62,10 +70,14 @@ vessels:
 
 struct Watch {
   std::map<std::string, geom::Vec2> pos;
+  std::vector<geom::Vec2> track;  // nelson's NAV positions
   std::optional<fhmsg::density_sweep_t> sweep;
   int sweeps = 0;
   fhmsg::helm_state_t state{};
-  void on_nav(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* n) { pos[n->name] = {n->x, n->y}; }
+  void on_nav(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* n) {
+    pos[n->name] = {n->x, n->y};
+    if (n->name == "nelson") track.push_back(pos[n->name]);
+  }
   void on_sweep(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::density_sweep_t* m) {
     sweep = *m;
     ++sweeps;
@@ -86,10 +98,11 @@ struct Outcome {
   int planned_samples = 0;       // helm states with density_count active
   int chosen_less_crowded = 0;   // ... whose decision the sweep rates below straight on at 2 m/s
   double max_turn = 0;           // largest |desired heading - 90| while density_count was active
+  std::vector<geom::Vec2> track;
 };
 
-Outcome run(bool sweep_on) {
-  const mission::Mission m = mission::parse_mission(mission_text(sweep_on), "density_sweep_crossing.yaml");
+Outcome run(const Setup& setup, double duration = 600) {
+  const mission::Mission m = mission::parse_mission(mission_text(setup), "density_sweep_crossing.yaml");
   host::InProcessHost h;
   tools::add_mission_apps(h, m);
   Watch w;
@@ -97,7 +110,7 @@ Outcome run(bool sweep_on) {
   h.lcm("nelson").subscribe("DENSITY_SWEEP", &Watch::on_sweep, &w);
   h.lcm("nelson").subscribe("HELM_STATE", &Watch::on_state, &w);
   Outcome out;
-  for (double t = 0.25; t <= 600; t += 0.25) {
+  for (double t = 0.25; t <= duration; t += 0.25) {
     h.run(t);
     const auto own = w.pos.find("nelson");
     if (own == w.pos.end()) continue;
@@ -115,12 +128,13 @@ Outcome run(bool sweep_on) {
   }
   h.finish();
   out.sweeps = w.sweeps;
+  out.track = w.track;
   return out;
 }
 
 TEST(DensitySweepScenario, HelmUsesTheSweepAndOpensTheRange) {
-  const Outcome off = run(false);
-  const Outcome on = run(true);
+  const Outcome off = run({false, false, false});
+  const Outcome on = run({true, true, true});
   EXPECT_EQ(off.sweeps, 0);
   EXPECT_GE(on.sweeps, 250);  // every 2 s for 600 s
   ASSERT_GT(on.planned_samples, 0);
@@ -130,6 +144,19 @@ TEST(DensitySweepScenario, HelmUsesTheSweepAndOpensTheRange) {
   std::printf("min range to the group: control %.1f m, sweep %.1f m; planned samples %d, %d less crowded than "
               "straight on at 2 m/s; largest turn %.0f deg\n",
               off.min_range, on.min_range, on.planned_samples, on.chosen_less_crowded, on.max_turn);
+}
+
+TEST(DensitySweepScenario, WithoutUseSweepTheSweepChangesNothing) {
+  const Outcome plain = run({true, false, false}, 300);
+  const Outcome swept = run({true, true, false}, 300);
+  EXPECT_EQ(plain.sweeps, 0);
+  EXPECT_GT(swept.sweeps, 100);
+  ASSERT_GT(plain.track.size(), 1000u);
+  ASSERT_EQ(plain.track.size(), swept.track.size());
+  size_t differing = 0;
+  for (size_t i = 0; i < plain.track.size(); ++i) differing += plain.track[i] != swept.track[i];
+  EXPECT_EQ(differing, 0u);
+  EXPECT_EQ(plain.min_range, swept.min_range);
 }
 
 }  // namespace

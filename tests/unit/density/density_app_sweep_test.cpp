@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
+#include <sstream>
 #include <string>
 #include <vector>
 

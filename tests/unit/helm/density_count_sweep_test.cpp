@@ -6,6 +6,7 @@
 #include <fhmsg/density_t.hpp>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -175,6 +176,11 @@ TEST(DensityCountSweep, FallsBackToSpeedOnlyAndSaysWhy) {
   HelmContext truncated = drive.ctx;
   truncated.density_sweep = &short_msg;
   expect_fallback(truncated, "DENSITY_SWEEP has the wrong number of cells");
+  fhmsg::density_sweep_t corrupt = drive.sweep;
+  corrupt.utility[77] = std::numeric_limits<float>::quiet_NaN();
+  HelmContext nan = drive.ctx;
+  nan.density_sweep = &corrupt;
+  expect_fallback(nan, "DENSITY_SWEEP has a non-finite utility");
 }
 
 TEST(DensityCountSweep, FactoryReadsUseSweep) {
