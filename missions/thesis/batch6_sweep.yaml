@@ -42,6 +42,7 @@ vessels:
   - name: abe
     type: kayak
     group: contacts
+    apps: [sim, pid, helm, bridge]  # no pTrafficDensity on the contacts, as in the thesis
     port: 7602
     start: {x: 67, y: 80, heading: 180, speed: 0}
     sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
@@ -59,6 +60,7 @@ vessels:
   - name: ben
     type: kayak
     group: contacts
+    apps: [sim, pid, helm, bridge]  # no pTrafficDensity on the contacts, as in the thesis
     port: 7603
     start: {x: 97, y: 80, heading: 180, speed: 0}
     sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
@@ -76,6 +78,7 @@ vessels:
   - name: cal
     type: kayak
     group: contacts
+    apps: [sim, pid, helm, bridge]  # no pTrafficDensity on the contacts, as in the thesis
     port: 7604
     start: {x: 61, y: -260, heading: 0, speed: 0}
     sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
@@ -93,6 +96,7 @@ vessels:
   - name: deb
     type: kayak
     group: contacts
+    apps: [sim, pid, helm, bridge]  # no pTrafficDensity on the contacts, as in the thesis
     port: 7605
     start: {x: 91, y: -260, heading: 0, speed: 0}
     sim: {rate: 10, report_rate: 2, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}

@@ -21,6 +21,12 @@
 namespace forehand::vehicles {
 namespace {
 
+// The behavior's function at every grid point, for cell-by-cell checks.
+std::optional<ivp::Grid> as_grid(const std::optional<ivp::Function>& f) {
+  if (!f) return std::nullopt;
+  return f->grid();
+}
+
 DensityCountConfig lane_config(bool use_sweep) {
   DensityCountConfig c;
   c.common.type = "density_count";
@@ -101,7 +107,7 @@ ivp::Grid head_east_at_2(const ivp::Domain& d) {
 TEST(DensityCountSweep, CourseVaryingObjectiveThatAvoidsTheCrossingGroup) {
   Drive drive;
   DensityCountBehavior b(lane_config(true));
-  const auto grid = b.run(drive.ctx);
+  const auto grid = as_grid(b.run(drive.ctx));
   ASSERT_TRUE(grid);
   ASSERT_EQ(b.phase(), DensityCountBehavior::Phase::planned);
   ASSERT_EQ(grid->rows(), 360);
@@ -125,7 +131,7 @@ TEST(DensityCountSweep, CourseVaryingObjectiveThatAvoidsTheCrossingGroup) {
 
   // Speed only (use_sweep false): east, and a speed the table marks as clear (> 3 m/s).
   DensityCountBehavior plain(lane_config(false));
-  const auto line = plain.run(drive.ctx);
+  const auto line = as_grid(plain.run(drive.ctx));
   ASSERT_TRUE(line);
   const ivp::Decision without = ivp::solve(drive.domain, {{"density_count", 200, *line}, {"transit", 100, head_east_at_2(drive.domain)}});
   EXPECT_DOUBLE_EQ(without.course, 90);
@@ -135,12 +141,12 @@ TEST(DensityCountSweep, CourseVaryingObjectiveThatAvoidsTheCrossingGroup) {
 TEST(DensityCountSweep, UseSweepFalseIgnoresTheSweep) {
   Drive drive;
   DensityCountBehavior with_sweep_around(lane_config(false));
-  const auto a = with_sweep_around.run(drive.ctx);
+  const auto a = as_grid(with_sweep_around.run(drive.ctx));
   const std::string status_a = status_of(with_sweep_around);
   drive.ctx.density_sweep = nullptr;
   drive.ctx.density_sweep_age = 1e9;
   DensityCountBehavior without(lane_config(false));
-  const auto b = without.run(drive.ctx);
+  const auto b = as_grid(without.run(drive.ctx));
   ASSERT_TRUE(a && b);
   EXPECT_EQ((*a - *b).abs().maxCoeff(), 0);
   EXPECT_EQ((a->row(0) - a->row(180)).abs().maxCoeff(), 0);  // speed only
@@ -151,10 +157,10 @@ TEST(DensityCountSweep, UseSweepFalseIgnoresTheSweep) {
 TEST(DensityCountSweep, FallsBackToSpeedOnlyAndSaysWhy) {
   Drive drive;
   DensityCountBehavior plain(lane_config(false));
-  const ivp::Grid speed_only = *plain.run(drive.ctx);
+  const ivp::Grid speed_only = *as_grid(plain.run(drive.ctx));
   const auto expect_fallback = [&](const HelmContext& ctx, const std::string& why) {
     DensityCountBehavior b(lane_config(true));
-    const auto g = b.run(ctx);
+    const auto g = as_grid(b.run(ctx));
     ASSERT_TRUE(g) << why;
     EXPECT_EQ((*g - speed_only).abs().maxCoeff(), 0) << why;
     EXPECT_NE(status_of(b).find("speed only: " + why), std::string::npos) << status_of(b);
