@@ -4,6 +4,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -27,12 +28,19 @@ class Bus {
     buffer_.resize(static_cast<size_t>(n));
     msg.encode(buffer_.data(), 0, n);
     lcm_.publish(channel, buffer_.data(), static_cast<unsigned>(n));
+    if (published_) ++*published_;
   }
 
   /// Publishes bytes that are already LCM-encoded (the bridges forward messages unchanged).
   void publish_raw(const std::string& channel, const std::vector<uint8_t>& bytes) {
     lcm_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+    if (published_) ++*published_;
   }
+
+  /// Counts every publish into `*counter` (nullptr: none). The in-process host knows from it how
+  /// many messages wait on its memq bus, so it can deliver exactly those without asking the bus
+  /// with a select() system call each time.
+  void count_publishes(int64_t* counter) { published_ = counter; }
 
   /// Calls `handler` with the raw bytes of every message on `channel` (no decoding).
   void subscribe_raw(const std::string& channel, std::function<void(const uint8_t*, int)> handler) {
@@ -74,6 +82,7 @@ class Bus {
   std::vector<uint8_t> buffer_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;
   std::function<double()> clock_;
+  int64_t* published_ = nullptr;
   int64_t messages_in_ = 0;
   int64_t garbled_ = 0;
   std::map<std::string, int64_t> garbled_by_channel_;

@@ -3,35 +3,42 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
+#include <stdio_ext.h>
+
 namespace forehand::host {
+
+namespace {
+constexpr size_t kLogBufferBytes = size_t{1} << 20;
+}  // namespace
 
 struct InProcessHost::Community {
   std::string name;
   std::unique_ptr<lcm::LCM> lcm;
+  std::vector<char> log_buffer;  // the log FILE's stdio buffer: declared first, so it outlives the log
   std::unique_ptr<lcm::LogFile> log;
   const clock::SteppedClock* clock = nullptr;
   const EventTap* tap = nullptr;
-  bool listening = false;  // subscribed to every channel, for the log and the tap
   int64_t events = 0;
-
-  void listen() {
-    if (listening) return;
-    lcm->subscribe(".*", &Community::on_any, this);
-    listening = true;
-  }
+  // Messages published through the apps' Buses and not yet delivered. Every publish is queued:
+  // the catch-all subscription (add_community) means memq never drops one for want of a
+  // subscriber.
+  int64_t pending = 0;
+  lcm::LogEvent event;  // reused, so the channel string keeps its allocation
 
   void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-    lcm::LogEvent ev;
-    ev.eventnum = events++;
-    ev.timestamp = clock->utime;
-    ev.channel = channel;
-    ev.datalen = static_cast<int32_t>(rbuf->data_size);
-    ev.data = rbuf->data;
-    if (log) log->writeEvent(&ev);
-    if (tap && *tap) (*tap)(name, ev);
+    const bool tapped = tap && *tap;
+    if (!log && !tapped) return;
+    event.eventnum = events++;
+    event.timestamp = clock->utime;
+    event.channel.assign(channel);
+    event.datalen = static_cast<int32_t>(rbuf->data_size);
+    event.data = rbuf->data;
+    if (log) log->writeEvent(&event);
+    if (tapped) (*tap)(name, event);
   }
 };
 
@@ -54,10 +61,10 @@ void InProcessHost::add_community(const std::string& name) {
   c->lcm = std::make_unique<lcm::LCM>("memq://");
   if (!c->lcm->good()) throw std::runtime_error("cannot create the memq:// bus for community " + name);
   c->clock = &clock_;
-  if (tap_) {
-    c->tap = &tap_;
-    c->listen();
-  }
+  if (tap_) c->tap = &tap_;
+  // For the log and the tap once there are; before that it only guarantees that every publish
+  // is queued (memq drops a message nobody subscribes to), which deliver_pending() relies on.
+  c->lcm->subscribe(".*", &Community::on_any, c.get());
   communities_.push_back(std::move(c));
 }
 
@@ -75,6 +82,7 @@ void InProcessHost::add_app(const std::string& community_name, std::unique_ptr<a
   s->community = &community(community_name);
   s->bus = std::make_unique<app::Bus>(*s->community->lcm, community_name);
   s->bus->set_clock([this] { return clock_.now(); });
+  s->bus->count_publishes(&s->community->pending);
   const double rate = a->rate_hz();
   if (!(rate > 0)) throw std::invalid_argument(a->kind() + ": rate must be > 0");
   // Periods are whole milliseconds: a rate such as 3 Hz would otherwise make the gcd step 1 us.
@@ -97,17 +105,19 @@ void InProcessHost::record_logs(const std::filesystem::path& dir) {
     const auto path = (dir / (c->name + ".lcmlog")).string();
     c->log = std::make_unique<lcm::LogFile>(path, "w");
     if (!c->log->good()) throw std::runtime_error("cannot write log file " + path);
-    c->listen();
+    // Few large writes instead of one per 4 KiB: a long run logs hundreds of megabytes.
+    c->log_buffer.resize(kLogBufferBytes);
+    std::setvbuf(c->log->getFilePtr(), c->log_buffer.data(), _IOFBF, c->log_buffer.size());
+    // lcm::LogFile writes an event in seven fwrite calls; only this thread writes the log, so
+    // they need not each take the FILE's lock.
+    __fsetlocking(c->log->getFilePtr(), FSETLOCKING_BYCALLER);
   }
 }
 
 void InProcessHost::tap_events(EventTap tap) {
   if (started_) throw std::logic_error("tap_events after run");
   tap_ = std::move(tap);
-  for (auto& c : communities_) {
-    c->tap = &tap_;
-    c->listen();
-  }
+  for (auto& c : communities_) c->tap = &tap_;
 }
 
 void InProcessHost::set_appcast_period(double seconds) {
@@ -134,6 +144,24 @@ void InProcessHost::drain() {
       while (c->lcm->handleTimeout(0) > 0) any = true;
     }
   }
+  for (auto& c : communities_) c->pending = 0;
+}
+
+void InProcessHost::deliver_pending() {
+  // The same order as drain(): each bus until it is empty, then the next, and round again while
+  // any handler published. A memq handle() takes exactly one queued message (and would block on
+  // an empty queue), so it is called exactly once per counted publish.
+  bool any = true;
+  while (any) {
+    any = false;
+    for (auto& c : communities_) {
+      while (c->pending > 0) {
+        --c->pending;  // before handle(): its handlers may publish on this bus again
+        c->lcm->handle();
+        any = true;
+      }
+    }
+  }
 }
 
 void InProcessHost::run(double until, const std::function<void(double)>& progress) {
@@ -144,6 +172,9 @@ void InProcessHost::run(double until, const std::function<void(double)>& progres
   const int64_t end = clock::to_utime(until);
   const int64_t appcast_us = appcast_us_;
   int64_t next_progress = clock_.utime;
+  // The first step sweeps the buses with drain(), which also finds what was published on
+  // lcm() since the last run (tests do); the later steps deliver the counted publishes only.
+  bool first_step = true;
   while (clock_.utime <= end) {
     const double t = clock_.now();
     for (auto& s : slots_) {
@@ -155,7 +186,12 @@ void InProcessHost::run(double until, const std::function<void(double)>& progres
         s->bus->publish("APPCAST", make_appcast(*s->app, *s->bus, t, s->stats));
       }
     }
-    drain();
+    if (first_step) {
+      drain();
+      first_step = false;
+    } else {
+      deliver_pending();
+    }
     if (progress && clock_.utime >= next_progress) {
       progress(t);
       next_progress += 60'000'000;

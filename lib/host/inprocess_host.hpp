@@ -50,7 +50,9 @@ class InProcessHost {
 
   double now() const { return clock_.now(); }
   int64_t step_us() const { return clock_.step_us; }
-  /// The bus of a community, e.g. for a test to publish a command or watch a channel.
+  /// The bus of a community, e.g. for a test to publish a command or watch a channel. Publish
+  /// on it only between runs (then call drain(), or the next run() delivers it in its first
+  /// step): during run() only the apps' Buses are counted, and only counted messages delivered.
   lcm::LCM& lcm(const std::string& community);
   /// Delivers every queued message on every bus (also used by tests after publishing).
   void drain();
@@ -61,6 +63,8 @@ class InProcessHost {
   struct Slot;
   Community& community(const std::string& name);
   void compute_step();
+  // drain() without a select() per message: delivers exactly the messages the Buses counted.
+  void deliver_pending();
 
   clock::SteppedClock clock_;
   MemoryFleetHub fleet_;

@@ -17,6 +17,8 @@ namespace {
 constexpr uint32_t kSyncWord = 0xEDA1DA01;
 constexpr int64_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
 constexpr int32_t kMaxChannelLength = 1000;  // lcm::LogFile rejects longer (or empty) channels
+// The read window: a long run's log has millions of small events, read in a few big reads.
+constexpr size_t kWindowBytes = size_t{1} << 20;
 
 uint64_t big_endian(const unsigned char* p, int n) {
   uint64_t v = 0;
@@ -54,6 +56,8 @@ LogReader::LogReader(std::filesystem::path path) : path_(std::move(path)) {
     open_error_ = std::string("cannot be opened: ") + (errno ? std::strerror(errno) : "unknown error");
     return;
   }
+  // The window below is the buffer: stdio's own would only copy every byte once more.
+  std::setvbuf(log->getFilePtr(), nullptr, _IONBF, 0);
   log_ = std::move(log);
 }
 
@@ -71,19 +75,51 @@ const lcm::LogEvent* LogReader::fail(std::string reason) {
   return nullptr;
 }
 
-std::optional<int64_t> LogReader::framed(int64_t at, unsigned char* h, std::string& why) {
-  FILE* f = log_->getFilePtr();
-  const int64_t left = size_ - at;
-  const size_t got = std::fread(h, 1, static_cast<size_t>(std::min<int64_t>(left, kHeaderBytes)), f);
-  if (fseeko(f, at, SEEK_SET) != 0) {
-    why = "cannot seek back";
-    return std::nullopt;
+const unsigned char* LogReader::bytes(int64_t at, int64_t n, int64_t& got) {
+  got = 0;
+  const int64_t want = std::min(n, size_ - at);
+  if (want <= 0) return nullptr;
+  const int64_t window_end = window_at_ + static_cast<int64_t>(window_len_);
+  if (at >= window_at_ && at + want <= window_end) {
+    got = want;
+    return window_.data() + (at - window_at_);
   }
+  // Refill from `at`, keeping what the window already holds from there on.
+  size_t keep = 0;
+  if (at >= window_at_ && at < window_end) {
+    keep = static_cast<size_t>(window_end - at);
+    std::memmove(window_.data(), window_.data() + (at - window_at_), keep);
+  }
+  window_.resize(std::max(window_.size(), std::max<size_t>(kWindowBytes, static_cast<size_t>(want))));
+  const int64_t from = at + static_cast<int64_t>(keep);
+  FILE* f = log_->getFilePtr();
+  window_at_ = at;
+  window_len_ = keep;
+  if (file_pos_ != from) {
+    if (fseeko(f, from, SEEK_SET) != 0) {
+      file_pos_ = -1;
+      got = std::min<int64_t>(want, static_cast<int64_t>(window_len_));
+      return window_.data();
+    }
+    file_pos_ = from;
+  }
+  const auto room = static_cast<size_t>(std::min<int64_t>(static_cast<int64_t>(window_.size() - keep), size_ - from));
+  const size_t read = std::fread(window_.data() + keep, 1, room, f);
+  file_pos_ = read == room ? from + static_cast<int64_t>(read) : -1;  // after a short read: unknown
+  window_len_ += read;
+  got = std::min<int64_t>(want, static_cast<int64_t>(window_len_));
+  return window_.data();
+}
+
+std::optional<int64_t> LogReader::framed(int64_t at, std::string& why) {
+  const int64_t left = size_ - at;
+  int64_t got = 0;
+  const unsigned char* h = bytes(at, kHeaderBytes, got);
   if (got >= 4 && big_endian(h, 4) != kSyncWord) {
     why = "no LCM sync word (found " + hex(static_cast<uint32_t>(big_endian(h, 4))) + ")";
     return std::nullopt;
   }
-  if (static_cast<int64_t>(got) < kHeaderBytes) {
+  if (got < kHeaderBytes) {
     why = "event header cut short: " + std::to_string(left) + " of " + std::to_string(kHeaderBytes) + " bytes";
     return std::nullopt;
   }
@@ -107,88 +143,62 @@ std::optional<int64_t> LogReader::framed(int64_t at, unsigned char* h, std::stri
 
 const lcm::LogEvent* LogReader::next() {
   if (!log_ || stopped_) return nullptr;
-  FILE* f = log_->getFilePtr();
-  // The position is tracked here rather than asked of the FILE: every ftello or fseeko is a
-  // system call, and a long run's log has millions of events.
   const int64_t at = pos_;
   if (at >= size_) return nullptr;  // a clean end: the last event ended exactly at the end of the file
   last_offset_ = at;
 
-  // Check the framing first, so that lcm::LogFile never skips garbage to a later sync word and
-  // never allocates a data length that the file cannot hold.
-  std::array<unsigned char, kHeaderBytes> h{};
+  // Check the framing first, so that garbage is never skipped to a later sync word and no data
+  // length is believed that the file cannot hold.
   std::string why;
-  const std::optional<int64_t> whole = framed(at, h.data(), why);
+  const std::optional<int64_t> whole = framed(at, why);
   if (!whole) return fail(std::move(why));
-  const auto channel_len = static_cast<int32_t>(big_endian(h.data() + 20, 4));
-  const auto data_len = static_cast<int32_t>(big_endian(h.data() + 24, 4));
-
-  // lcm::LogFile also looks at the 4 bytes after the event: it refuses an intact event that is
-  // followed by garbage, so that one is read here instead and the damage is reported after it;
-  // and when 1 to 3 bytes follow it leaves the file position inside them, so it is put back.
-  const lcm::LogEvent* ev = log_->readNextEvent();
-  if (!ev) ev = read_here(at, h.data(), channel_len, data_len);
-  if (!ev) return fail("unreadable event");
+  int64_t got = 0;
+  const unsigned char* e = bytes(at, *whole, got);
+  if (got != *whole) return fail("unreadable event");
+  const auto channel_len = static_cast<int32_t>(big_endian(e + 20, 4));
+  event_.eventnum = static_cast<int64_t>(big_endian(e + 4, 8));
+  event_.timestamp = static_cast<int64_t>(big_endian(e + 12, 8));
+  event_.channel.assign(reinterpret_cast<const char*>(e + kHeaderBytes), static_cast<size_t>(channel_len));
+  event_.datalen = static_cast<int32_t>(big_endian(e + 24, 4));
+  // The data stays in the window (no copy); the event is valid until the next call, as documented.
+  event_.data = const_cast<unsigned char*>(e + kHeaderBytes + channel_len);
   pos_ = at + *whole;
-  if ((ev == &own_event_ || size_ - pos_ < 4) && fseeko(f, pos_, SEEK_SET) != 0) return fail("cannot seek");
   ++events_;
-  last_utime_ = ev->timestamp;
-  return ev;
+  last_utime_ = event_.timestamp;
+  return &event_;
 }
 
 bool LogReader::resync() {
   if (!log_ || !stopped_ || exhausted_) return false;
-  FILE* f = log_->getFilePtr();
-  std::array<unsigned char, kHeaderBytes> h{};
   std::string why;
   // A sync word can also stand inside an event's data by chance, so a candidate counts only when
   // its framing holds and the next event (or the end of the file) starts right after it.
-  const auto framed_at = [&](int64_t at) {
-    return fseeko(f, at, SEEK_SET) == 0 ? framed(at, h.data(), why) : std::nullopt;
-  };
   const auto starts_here = [&](int64_t at) {
-    const std::optional<int64_t> whole = framed_at(at);
+    const std::optional<int64_t> whole = framed(at, why);
     if (!whole) return false;
     const int64_t after = at + *whole;
-    return after == size_ || size_ - after < kHeaderBytes || framed_at(after).has_value();
+    return after == size_ || size_ - after < kHeaderBytes || framed(after, why).has_value();
   };
-  std::vector<unsigned char> buf(size_t{1} << 16);
+  std::vector<unsigned char> buf;  // a copy: starts_here() may move the window
   for (int64_t from = last_offset_ + 1; from + 4 <= size_;) {
-    if (fseeko(f, from, SEEK_SET) != 0) break;
-    const size_t got = std::fread(buf.data(), 1, static_cast<size_t>(std::min<int64_t>(size_ - from, static_cast<int64_t>(buf.size()))), f);
+    int64_t got = 0;
+    const unsigned char* p = bytes(from, int64_t{1} << 16, got);
     if (got < 4) break;
-    for (size_t i = 0; i + 4 <= got; ++i) {
+    buf.assign(p, p + got);
+    for (size_t i = 0; i + 4 <= buf.size(); ++i) {
       if (big_endian(&buf[i], 4) != kSyncWord || !starts_here(from + static_cast<int64_t>(i))) continue;
       const int64_t at = from + static_cast<int64_t>(i);
-      if (fseeko(f, at, SEEK_SET) != 0) break;
       skipped_bytes_ += at - last_offset_;
       pos_ = at;
       stopped_ = false;
       ++resyncs_;
       return true;
     }
-    from += static_cast<int64_t>(got) - 3;  // a sync word may straddle two reads
+    from += got - 3;  // a sync word may straddle two reads
   }
   skipped_bytes_ += size_ - last_offset_;
   exhausted_ = true;
   return false;
-}
-
-const lcm::LogEvent* LogReader::read_here(int64_t at, const unsigned char* header, int32_t channel_len, int32_t data_len) {
-  FILE* f = log_->getFilePtr();
-  std::string channel(static_cast<size_t>(channel_len), '\0');
-  own_data_.resize(static_cast<size_t>(data_len));
-  if (fseeko(f, at + kHeaderBytes, SEEK_SET) != 0 ||
-      std::fread(channel.data(), 1, channel.size(), f) != channel.size() ||
-      std::fread(own_data_.data(), 1, own_data_.size(), f) != own_data_.size()) {
-    return nullptr;
-  }
-  own_event_.eventnum = static_cast<int64_t>(big_endian(header + 4, 8));
-  own_event_.timestamp = static_cast<int64_t>(big_endian(header + 12, 8));
-  own_event_.channel = std::move(channel);
-  own_event_.datalen = data_len;
-  own_event_.data = own_data_.data();
-  return &own_event_;
 }
 
 std::string LogReader::damage_warning() const {

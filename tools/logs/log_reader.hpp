@@ -2,14 +2,15 @@
 // A streaming reader of one LCM log file (the lcm-logger format), event by event, that finds
 // where a truncated or corrupt log stops being readable. Every log tool reads through it.
 //
-// Why not lcm::LogFile alone: its readNextEvent returns NULL both at the end of the file and at
+// Why not lcm::LogFile's readNextEvent: it returns NULL both at the end of the file and at
 // damage, and it skips any garbage up to the next sync word without saying so. This reader
-// checks each event's framing (sync word at the expected offset, sane channel and data lengths,
-// the whole event inside the file) before handing it to lcm::LogFile, and stops at the first
-// bad event, so a caller keeps exactly the events before the damage and can say where it is.
-// (lcm::LogFile also refuses an intact event followed by garbage; the reader reads that one
-// event itself, so it is kept too.) A caller that wants everything readable (the replay) calls
-// resync() after the damage to go on at the next intact event.
+// opens the file with lcm::LogFile but reads the events itself, through a large window (a few
+// big reads for a whole log: no seek, no allocation per event): it checks each event's framing
+// (sync word at the expected offset, sane channel and data lengths, the whole event inside the
+// file) and stops at the first bad event, so a caller keeps exactly the events before the
+// damage and can say where it is. An intact event followed by garbage is kept. A caller that
+// wants everything readable (the replay) calls resync() after the damage to go on at the next
+// intact event.
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -76,11 +77,11 @@ class LogReader {
 
  private:
   const lcm::LogEvent* fail(std::string reason);  // records the damage; returns nullptr
-  // The framing of the event at `at`, where the FILE stands (and is put back): its whole length,
-  // or nullopt with why not in `why`.
-  std::optional<int64_t> framed(int64_t at, unsigned char* header, std::string& why);
-  // Reads the event at `at` (framing already checked) without lcm::LogFile.
-  const lcm::LogEvent* read_here(int64_t at, const unsigned char* header, int32_t channel_len, int32_t data_len);
+  // Up to `n` bytes of the file from `at` (`got` says how many: fewer at its end or on a read
+  // error), served from the window; valid until the next call.
+  const unsigned char* bytes(int64_t at, int64_t n, int64_t& got);
+  // The framing of the event at `at`: its whole length, or nullopt with why not in `why`.
+  std::optional<int64_t> framed(int64_t at, std::string& why);
 
   std::filesystem::path path_;
   std::unique_ptr<lcm::LogFile> log_;
@@ -95,8 +96,11 @@ class LogReader {
   bool exhausted_ = false;  // resync() found nothing more
   int64_t resyncs_ = 0;     // times resync() went on past damage
   int64_t skipped_bytes_ = 0;
-  lcm::LogEvent own_event_{};  // an event read by read_here, and its data
-  std::vector<uint8_t> own_data_;
+  lcm::LogEvent event_{};  // the event last returned; its data points into the window
+  std::vector<unsigned char> window_;  // bytes [window_at_, window_at_ + window_len_) of the file
+  int64_t window_at_ = 0;
+  size_t window_len_ = 0;
+  int64_t file_pos_ = 0;  // where the FILE stands (-1: unknown), so that reading on needs no seek
 };
 
 /// Decodes one logged message; false when the bytes are not exactly one T.

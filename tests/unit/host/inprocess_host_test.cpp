@@ -74,6 +74,24 @@ class TickApp : public app::App {
   std::string out_, in_;
 };
 
+// Forwards every message on `in` to `out` from inside the handler, through its Bus.
+class RelayApp : public app::App {
+ public:
+  RelayApp(std::string node, std::string in, std::string out) : App(std::move(node)), in_(std::move(in)), out_(std::move(out)) {}
+  void iterate(double) override {}
+  double rate_hz() const override { return 1; }
+  std::string kind() const override { return "relay"; }
+  void report(app::Report&) const override {}
+
+ protected:
+  void on_attach(app::Bus& bus) override {
+    bus.subscribe<fhmsg::desired_t>(in_, [this](const fhmsg::desired_t& d) { this->bus().publish(out_, d); });
+  }
+
+ private:
+  std::string in_, out_;
+};
+
 struct AppcastRecorder {
   std::vector<fhmsg::appcast_t> casts;
   void on_appcast(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::appcast_t* m) { casts.push_back(*m); }
@@ -191,6 +209,49 @@ TEST(InProcessHostRun, MessagesArriveInTheStepTheyWerePublished) {
     for (int64_t sent : t.slow->iterations) earlier += sent < now ? 1 : 0;
     EXPECT_EQ(t.fast->received_at_iteration[i], earlier) << "fast at " << now;
   }
+}
+
+TEST(InProcessHostRun, MessagesPublishedByHandlersArriveInTheSameStep) {
+  // FAST goes to the relay, which answers on ECHO while it is being delivered: the answer is
+  // delivered in the same step too, after the message that caused it.
+  InProcessHost host;
+  host.add_community("harbor");
+  auto f = std::make_unique<TickApp>("henry", "fast", 10, "FAST", "ECHO");
+  TickApp* fast = f.get();
+  host.add_app("harbor", std::move(f));
+  host.add_app("harbor", std::make_unique<RelayApp>("henry", "FAST", "ECHO"));
+  host.run(3.0);
+  ASSERT_EQ(fast->received.size(), fast->iterations.size());
+  for (const auto& r : fast->received) EXPECT_EQ(r.delivered_utime, r.sent_utime);
+  for (size_t i = 0; i < fast->iterations.size(); ++i) EXPECT_EQ(fast->received_at_iteration[i], i);
+}
+
+TEST(InProcessHostRun, MessagesNobodyListensToDoNotStallDelivery) {
+  // Without logs nobody subscribes to FAST or SLOW here but the apps: a bus that dropped such
+  // messages would leave the host waiting for messages that never come.
+  InProcessHost host;
+  host.add_community("harbor");
+  auto f = std::make_unique<TickApp>("henry", "fast", 10, "FAST", "NOBODY_SENDS_THIS");
+  TickApp* fast = f.get();
+  host.add_app("harbor", std::move(f));
+  host.add_app("harbor", std::make_unique<TickApp>("henry", "slow", 4, "NOBODY_LISTENS", "FAST"));
+  host.run(2.0);
+  host.finish();
+  EXPECT_EQ(fast->iterations.size(), 21u);
+  EXPECT_TRUE(fast->received.empty());
+}
+
+TEST(InProcessHostRun, APublishOnTheBusBeforeARunIsDeliveredInItsFirstStep) {
+  TwoApps t;
+  t.host.run(1.0);
+  const size_t before = t.fast->received.size();
+  fhmsg::desired_t d{};
+  d.utime = 123;
+  t.host.lcm("harbor").publish("SLOW", &d);  // straight on the bus, not through an app's Bus
+  t.host.run(1.2);
+  ASSERT_GT(t.fast->received.size(), before);
+  EXPECT_EQ(t.fast->received[before].sent_utime, 123);
+  EXPECT_EQ(t.fast->received[before].delivered_utime, 1'050'000);  // the first step of the second run
 }
 
 TEST(InProcessHostRun, OneAppcastPerSecondPerApp) {

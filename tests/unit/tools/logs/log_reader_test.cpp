@@ -102,6 +102,78 @@ TEST(LogReader, ALogCutInsideAnEventKeepsEveryEventBeforeIt) {
   fs::remove(p);
 }
 
+// Larger than the reader's 1 MiB window several times over: events of 1 to 4000 bytes and, as
+// event 700, one of 3 MiB; each event's bytes derive from its number.
+std::vector<int64_t> write_big_log(const fs::path& p, int n) {
+  std::vector<int64_t> offsets;
+  {
+    lcm::LogFile log(p.string(), "w");
+    EXPECT_TRUE(log.good());
+    for (int k = 0; k < n; ++k) {
+      const size_t size = k == 700 ? size_t{3} << 20 : static_cast<size_t>(1 + (k * 7919) % 4000);
+      std::vector<uint8_t> data(size);
+      for (size_t i = 0; i < size; ++i) data[i] = static_cast<uint8_t>(k + i);
+      lcm::LogEvent ev;
+      ev.timestamp = 1000 * k;
+      ev.channel = "CHANNEL_NUMBER_" + std::to_string(k % 5);
+      ev.datalen = static_cast<int32_t>(data.size());
+      ev.data = data.data();
+      offsets.push_back(ftello(log.getFilePtr()));
+      EXPECT_EQ(log.writeEvent(&ev), 0);
+    }
+  }
+  offsets.push_back(static_cast<int64_t>(fs::file_size(p)));
+  return offsets;
+}
+
+bool is_big_log_event(const lcm::LogEvent& ev, int k) {
+  const size_t size = k == 700 ? size_t{3} << 20 : static_cast<size_t>(1 + (k * 7919) % 4000);
+  if (ev.timestamp != 1000 * k || ev.channel != "CHANNEL_NUMBER_" + std::to_string(k % 5) ||
+      ev.datalen != static_cast<int32_t>(size))
+    return false;
+  const auto* d = static_cast<const uint8_t*>(ev.data);
+  for (size_t i = 0; i < size; ++i)
+    if (d[i] != static_cast<uint8_t>(k + i)) return false;
+  return true;
+}
+
+TEST(LogReader, ReadsALogManyTimesItsWindowIncludingAnEventLargerThanIt) {
+  const auto p = scratch("big");
+  const auto offsets = write_big_log(p, 2000);
+  ASSERT_GT(offsets.back(), int64_t{6} << 20);
+  LogReader r(p);
+  int k = 0;
+  while (const lcm::LogEvent* ev = r.next()) {
+    ASSERT_TRUE(is_big_log_event(*ev, k)) << "event " << k;
+    EXPECT_EQ(r.last_offset(), offsets[static_cast<size_t>(k)]);
+    ++k;
+  }
+  EXPECT_EQ(k, 2000);
+  EXPECT_FALSE(r.damage());
+  fs::remove(p);
+}
+
+TEST(LogReader, DamageFarIntoABigLogIsFoundAndResyncedPast) {
+  const auto p = scratch("big_damage");
+  const auto offsets = write_big_log(p, 2000);
+  ASSERT_GT(offsets[1500], int64_t{4} << 20);  // past several windows and the large event
+  overwrite(p, offsets[1500], "XXXX");
+  LogReader r(p);
+  EXPECT_EQ(read_all(r), 1500);
+  ASSERT_TRUE(r.damage());
+  EXPECT_EQ(r.damage()->offset, offsets[1500]);
+  EXPECT_EQ(r.damage()->reason, "no LCM sync word (found 0x58585858)");
+  ASSERT_TRUE(r.resync());
+  int k = 1501;
+  while (const lcm::LogEvent* ev = r.next()) {
+    ASSERT_TRUE(is_big_log_event(*ev, k)) << "event " << k;
+    ++k;
+  }
+  EXPECT_EQ(k, 2000);
+  EXPECT_EQ(r.skipped_bytes(), offsets[1501] - offsets[1500]);
+  fs::remove(p);
+}
+
 TEST(LogReader, ALogCutBetweenEventsIsIntact) {
   const auto p = scratch("between");
   const auto offsets = write_log(p, 12);
