@@ -3,6 +3,10 @@ file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
   geom/*.cpp marine/*.cpp ivp/*.cpp mission/*.cpp clock/*.cpp waypoint/*.cpp util/*.cpp
   fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp contacts/*.cpp stats/*.cpp)
 add_library(forehand_core STATIC ${CORE_SOURCES})
+# The helm's per-cell loops (CPA grids and their grading, ZAIC peaks) are selects between values computed
+# unconditionally; GCC vectorises them only when it may ignore floating-point trap flags.
+# Values are unchanged (no reassociation, no fast-math): nothing here reads the flags.
+set_source_files_properties(cpa/cpa.cpp ivp/zaic_peak.cpp colregs/objective.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 target_include_directories(forehand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(forehand_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 

@@ -20,16 +20,16 @@ void check_table(const ivp::Domain& d, const cpa::CourseTable& courses) {
   }
 }
 
-// Vectorised form of cpa_utility / overtaking_utility with a given base (25 or 15).
-ivp::Grid graded(const ivp::Grid& cpa, double min_u, double max_u, double base) {
-  const ivp::Grid tween = base + (100 - base) * (cpa - min_u) / (max_u - min_u);
-  return (cpa < min_u).select(0.0, (cpa > max_u).select(100.0, tween));
-}
-
 double graded(double cpa, double min_u, double max_u, double base) {
   if (cpa < min_u) return 0;
   if (cpa > max_u) return 100;
   return base + (100 - base) * (cpa - min_u) / (max_u - min_u);
+}
+
+// cpa_utility / overtaking_utility with a given base (25 or 15) over a whole grid, in place.
+ivp::Grid graded(ivp::Grid cpa, double min_u, double max_u, double base) {
+  for (Eigen::Index k = 0; k < cpa.size(); ++k) cpa(k) = graded(cpa(k), min_u, max_u, base);
+  return cpa;
 }
 
 // Piecewise-linear interpolation through knots sorted by x.

@@ -43,7 +43,10 @@ CpaEngine::CpaEngine(const geom::Vec2& own_pos, const Track& contact)
       cn_vel_(geom::velocity(contact.heading, non_negative(contact.speed))),
       cn_fwd_(geom::heading_vector(contact.heading)),
       cn_stbd_(geom::heading_vector(contact.heading + 90)),
-      range_(rel_.norm()) {}
+      range_(rel_.norm()),
+      along_(rel_.dot(cn_fwd_)),
+      lateral_(rel_.dot(cn_stbd_)),
+      cn_speed_(non_negative(contact.speed)) {}
 
 Approach CpaEngine::approach(double course, double speed, double horizon) const {
   return approach(geom::heading_vector(course), speed, horizon);
@@ -96,11 +99,11 @@ LineCrossing CpaEngine::line_crossing(double course, double speed) const {
 
 LineCrossing CpaEngine::line_crossing(const geom::Vec2& unit, double speed) const {
   const double s = non_negative(speed);
-  const double along = rel_.dot(cn_fwd_);
-  const double lateral = rel_.dot(cn_stbd_);
+  const double along = along_;
+  const double lateral = lateral_;
   // The contact moves along its own line, so only ownship's motion closes the lateral offset.
   const double w_lat = s * unit.dot(cn_stbd_);
-  const double w_along = s * unit.dot(cn_fwd_) - non_negative(contact_.speed);
+  const double w_along = s * unit.dot(cn_fwd_) - cn_speed_;
   if (std::fabs(lateral) < kOnLine) return {true, 0.0, along};
   if (std::fabs(w_lat) < kNoMotion || !(lateral * w_lat < 0)) return {};
   const double t = -lateral / w_lat;
@@ -113,10 +116,10 @@ BeamPassing CpaEngine::beam_passing(double course, double speed) const {
 
 BeamPassing CpaEngine::beam_passing(const geom::Vec2& unit, double speed) const {
   const double s = non_negative(speed);
-  const double along = rel_.dot(cn_fwd_);
-  const double lateral = rel_.dot(cn_stbd_);
+  const double along = along_;
+  const double lateral = lateral_;
   const double w_lat = s * unit.dot(cn_stbd_);
-  const double w_along = s * unit.dot(cn_fwd_) - non_negative(contact_.speed);
+  const double w_along = s * unit.dot(cn_fwd_) - cn_speed_;
   if (std::fabs(w_along) < kNoMotion || along * w_along > 0) return {};
   const double t = std::fabs(along) < kOnLine ? 0.0 : -along / w_along;
   return {true, t, lateral + w_lat * t};
@@ -124,18 +127,33 @@ BeamPassing CpaEngine::beam_passing(const geom::Vec2& unit, double speed) const 
 
 ivp::Grid CpaEngine::cpa_grid(const CourseTable& courses, const ivp::Axis& speed, double horizon) const {
   check_horizon(horizon);
-  Eigen::RowVectorXd s(speed.n);
-  for (int j = 0; j < speed.n; ++j) s(j) = non_negative(speed.value(j));
-  // Relative velocity per grid point: w = s * u(course) - v_contact, as an outer product.
-  const ivp::Grid wx = (courses.ux().matrix() * s).array() - cn_vel_.x();
-  const ivp::Grid wy = (courses.uy().matrix() * s).array() - cn_vel_.y();
-  const ivp::Grid k2 = wx * wx + wy * wy;
-  const ivp::Grid k1 = 2.0 * (rel_.x() * wx + rel_.y() * wy);
+  const int nc = courses.size();
+  const double* ux = courses.ux().data();
+  const double* uy = courses.uy().data();
+  const double vx = cn_vel_.x(), vy = cn_vel_.y(), rx = rel_.x(), ry = rel_.y();
   const double k0 = rel_.dot(rel_);
-  // Cells with k2 == 0 or t* <= 0 take t = 0, which evaluates to the current range.
-  const ivp::Grid t = (k2 > 0).select(-k1 / (2.0 * k2), 0.0).max(0.0).min(horizon);
-  const ivp::Grid d2 = t * (k2 * t + k1) + k0;
-  return (d2 > 0).select(d2.sqrt(), 0.0);
+  ivp::Grid out(nc, speed.n);
+  // One pass per speed column, no temporaries: AvdColregs builds a few of these grids per helm
+  // iteration. |rel + w t|^2 = k2 t^2 + k1 t + k0 with relative velocity w = s u(course) - v.
+  for (int j = 0; j < speed.n; ++j) {
+    const double s = non_negative(speed.value(j));
+    double* col = &out(0, j);
+    for (int i = 0; i < nc; ++i) {
+      const double wx = ux[i] * s - vx;
+      const double wy = uy[i] * s - vy;
+      const double k2 = wx * wx + wy * wy;
+      const double k1 = 2.0 * (rx * wx + ry * wy);
+      // Cells with k2 == 0 or t* <= 0 take t = 0, which evaluates to the current range. Every
+      // branch is a select of values computed unconditionally, so the loop vectorises.
+      const double t_star = -k1 / (2.0 * k2);
+      double t = k2 > 0 ? t_star : 0.0;
+      t = std::min(std::max(t, 0.0), horizon);
+      const double d2 = t * (k2 * t + k1) + k0;
+      col[i] = d2 > 0 ? d2 : 0.0;
+    }
+  }
+  out = out.sqrt();  // Eigen's packet sqrt, in place: no errno check per cell
+  return out;
 }
 
 ivp::Grid CpaEngine::cpa_grid(const ivp::Domain& d, double horizon) const {

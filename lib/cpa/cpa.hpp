@@ -149,6 +149,9 @@ class CpaEngine {
   geom::Vec2 cn_fwd_;   // unit vector of the contact's heading
   geom::Vec2 cn_stbd_;  // unit vector to the contact's starboard
   double range_;
+  double along_;     // rel_ along the contact's heading, m
+  double lateral_;   // rel_ to the contact's starboard, m
+  double cn_speed_;  // contact speed, >= 0
 };
 
 /// Closest approach of ownship on its current heading and speed, within horizon s.

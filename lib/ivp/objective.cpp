@@ -156,6 +156,12 @@ Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   Grid total = Grid::Zero(d.course.n, d.speed.n);
   for (const auto& of : objectives) {
     if (!usable(d, of)) continue;
+    if (of.values.separable() && !(of.values.max() - of.values.min() > 100)) {
+      // Added column by column: the same sums as the grid's, without building it.
+      const Separable& p = of.values.parts();
+      for (int si = 0; si < d.speed.n; ++si) total.col(si) += of.pwt * (p.course + p.speed(si));
+      continue;
+    }
     const Grid materialised = of.values.separable() ? of.values.grid() : Grid();
     const Grid& values = of.values.separable() ? materialised : of.values.dense();
     const double range = values.maxCoeff() - values.minCoeff();

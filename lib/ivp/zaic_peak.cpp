@@ -45,33 +45,44 @@ double distance_to_summit(double v, const ZaicPeak& z) {
   return z.wrap ? geom::heading_diff(v, z.summit) : std::fabs(v - z.summit);
 }
 
-// The peak over a whole line of distances, as array operations (the helm builds several of these
-// per iteration): the same arithmetic as the piecewise definition, branch by branch.
-Line peak_values(const Line& d, const ZaicPeak& z) {
-  const double delta = z.peakwidth > 0 ? z.summitdelta : 0.0;
-  const double edge = z.maxutil - delta;
-  // basewidth > 0 for the flank; with basewidth == 0 it is reached only at d == peakwidth == 0.
-  const Line flank = z.basewidth > 0 ? Line(edge - (edge - z.minutil) * (d - z.peakwidth) / z.basewidth)
-                                     : Line(Line::Constant(d.size(), edge));
-  Line f = (d <= z.peakwidth + z.basewidth).select(flank, z.minutil);
-  if (z.peakwidth > 0) f = (d <= z.peakwidth).select(z.maxutil - delta * d / z.peakwidth, f);
-  return f.min(z.maxutil);
+// The peak at distance d, with branches written as selects so that the loops over a line
+// vectorise (the helm builds several lines per iteration): the same arithmetic as the
+// piecewise definition.
+inline double peak_at(double d, const ZaicPeak& z, double delta, double edge, bool peaked, bool flanked) {
+  double f = z.minutil;
+  // With basewidth == 0 the flank is reached only at d == peakwidth == 0, where it is the edge.
+  // Both sides of each select are computed (a unit divisor stands in for a zero width).
+  const double flank_value = edge - (edge - z.minutil) * (d - z.peakwidth) / (flanked ? z.basewidth : 1.0);
+  const double top_value = z.maxutil - delta * d / (peaked ? z.peakwidth : 1.0);
+  const double flank = flanked ? flank_value : edge;
+  f = d <= z.peakwidth + z.basewidth ? flank : f;
+  f = peaked && d <= z.peakwidth ? top_value : f;
+  return std::min(f, z.maxutil);
 }
 
 }  // namespace
 
 Line zaic_peak(const Axis& axis, const ZaicPeak& z) {
   check(axis, z);
-  Line d(axis.n);
-  for (int i = 0; i < axis.n; ++i) d(i) = axis.value(i);
-  if (z.wrap && d.minCoeff() >= 0 && d.maxCoeff() <= 360) {
+  const bool peaked = z.peakwidth > 0;
+  const bool flanked = z.basewidth > 0;
+  const double delta = peaked ? z.summitdelta : 0.0;
+  const double edge = z.maxutil - delta;
+  const double low = axis.low;
+  const double step = axis.delta();
+  Line out(axis.n);
+  double* o = out.data();
+  if (z.wrap && low >= 0 && axis.value(axis.n - 1) <= 360 && axis.high <= 360) {
     // Points on the circle: fold the summit into [0, 360) once instead of an fmod per point.
-    d = (d - geom::angle360(z.summit)).abs();
-    d = (d > 180).select(360 - d, d);
+    const double summit = geom::angle360(z.summit);
+    for (int i = 0; i < axis.n; ++i) {
+      double d = std::fabs((low + i * step) - summit);
+      d = d > 180 ? 360 - d : d;
+      o[i] = peak_at(d, z, delta, edge, peaked, flanked);
+    }
   } else {
-    for (int i = 0; i < axis.n; ++i) d(i) = distance_to_summit(d(i), z);
+    for (int i = 0; i < axis.n; ++i) o[i] = peak_at(distance_to_summit(axis.value(i), z), z, delta, edge, peaked, flanked);
   }
-  Line out = peak_values(d, z);
 
   // Without the insist, a narrow peak between grid points would vanish and the behavior would
   // express no preference at all.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 
 namespace forehand::mission {
 
@@ -115,9 +116,12 @@ void YamlReader::operator()(const char* key, int& v, const char*, Limits lim) {
   const YAML::Node n = get(key);
   if (!n) return;
   double x = 0;
-  if (!parse_double(n, x) || x != std::floor(x) || std::fabs(x) > 2e9) {
+  if (!parse_double(n, x) || !std::isfinite(x) || x != std::floor(x)) {
     fail(n, key, "'" + scalar_text(n) + "' is not a whole number", whole(lim));
   }
+  // The whole int range: run seeds of forehand batch go up to 2^31 - 1.
+  const bool fits = x >= static_cast<double>(std::numeric_limits<int>::min()) && x <= static_cast<double>(std::numeric_limits<int>::max());
+  if (!fits) fail(n, key, scalar_text(n) + " is out of range", whole(lim) + " (a 32-bit int)");
   if (!lim.contains(x)) fail(n, key, fmt(x) + " is out of range", whole(lim));
   v = static_cast<int>(x);
 }

@@ -180,10 +180,16 @@ TEST(BatchExperiment, Batch6DrawsArePairedBoundedAndWrittenEverywhere) {
   EXPECT_EQ(ownship_of(e, runs[0].mission), "nelson");
 }
 
-TEST(BatchExperiment, EveryThesisBatchPlans) {
+TEST(BatchExperiment, EveryThesisBatchPlansAtFullSize) {
+  // Every run of every batch, not a sample: full-size batch 6 once met a run seed (2127820013)
+  // that the mission reader refused.
   for (int n = 1; n <= 6; ++n) {
     const Experiment e = load_experiment(kSrc + "/missions/experiments/batch" + std::to_string(n) + ".yaml");
-    EXPECT_NO_THROW(plan_runs(e, 1)) << n;
+    size_t runs = 0;
+    EXPECT_NO_THROW(runs = plan_runs(e, std::nullopt).size()) << n;
+    size_t want = 0;
+    for (const auto& g : e.groups) want += static_cast<size_t>(g.runs);
+    EXPECT_EQ(runs, want) << n;
   }
 }
 

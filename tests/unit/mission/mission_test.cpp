@@ -147,6 +147,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "vessels:\n"
                 "  - name: a\n",
                 2, "seed", "-1 is out of range", "a whole number >= 0"},
+        BadCase{"seed_beyond_int", Stage::parse,
+                "name: t\n"
+                "seed: 2147483648\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "seed", "2147483648 is out of range", "a whole number >= 0 (a 32-bit int)"},
         BadCase{"negative_start_speed", Stage::parse,
                 "name: t\n"
                 "vessels:\n"
@@ -438,6 +444,12 @@ TEST(VesselApps, AppsListPicksTheVesselsProcessGroupInTheFixedOrder) {
   EXPECT_EQ(all, (std::vector<std::string>{"sim", "pid", "helm", "density", "bridge"}));
   EXPECT_EQ(b, (std::vector<std::string>{"sim", "pid", "helm", "bridge"}));
   EXPECT_NO_THROW(vehicles::validate_vessels(m));
+}
+
+TEST(MissionSeed, TheWholeIntRangeIsAccepted) {
+  // forehand batch gives runs seeds up to 2^31 - 1 (a full-size batch 6 met 2127820013).
+  const Mission m = parse_mission("name: t\nseed: 2147483647\nvessels:\n  - name: a\n", "seed.yaml");
+  EXPECT_EQ(m.seed, 2147483647);
 }
 
 }  // namespace
