@@ -26,7 +26,9 @@ double graded(double cpa, double min_u, double max_u, double base) {
   return base + (100 - base) * (cpa - min_u) / (max_u - min_u);
 }
 
-// cpa_utility / overtaking_utility with a given base (25 or 15) over a whole grid, in place.
+// cpa_utility / overtaking_utility with a given base (25 or 15) over a whole grid, in place
+// (built for AVX2 and for any x86-64, same bits).
+__attribute__((target_clones("avx2", "default")))
 ivp::Grid graded(ivp::Grid cpa, double min_u, double max_u, double base) {
   for (Eigen::Index k = 0; k < cpa.size(); ++k) cpa(k) = graded(cpa(k), min_u, max_u, base);
   return cpa;

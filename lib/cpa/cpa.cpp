@@ -125,6 +125,9 @@ BeamPassing CpaEngine::beam_passing(const geom::Vec2& unit, double speed) const 
   return {true, t, lateral + w_lat * t};
 }
 
+// Built for AVX2 and for any x86-64, picked at load time (same bits: no FMA, every operation rounds
+// as written): AvdColregs builds a few of these grids per helm iteration.
+__attribute__((target_clones("avx2", "default")))
 ivp::Grid CpaEngine::cpa_grid(const CourseTable& courses, const ivp::Axis& speed, double horizon) const {
   check_horizon(horizon);
   const int nc = courses.size();

@@ -68,7 +68,7 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     }
     InProcessOptions o;
     o.progress = false;
-    o.appcast_period = 10;  // app status every 10 mission s: a tenth of the text, same rates in summary.json
+    o.appcast_period = 30;  // app status every 30 mission s: nobody watches a batch run; the rates in summary.json stay
     const auto s = run_inprocess(r.mission, d, o, [sim_time](double t) {
       std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed);
     });
