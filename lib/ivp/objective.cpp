@@ -171,20 +171,15 @@ Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
       total += of.pwt * values;
     }
   }
-  Decision best;
-  best.ok = true;
-  best.utility = -std::numeric_limits<double>::infinity();
   // The last maximum in (course, speed) order wins ties: the highest course index holding the
   // maximum, then its highest speed index. Row maxima first (a vectorised pass over the
   // column-major grid), then two short scans, instead of a branchy scan of every cell.
   if (!total.allFinite()) return argmax_scan(d, total);  // NaN / inf: the cell-by-cell rules
-  const Line row_max = total.rowwise().maxCoeff();
-  const double top = row_max.maxCoeff();
-  int ci = d.course.n - 1;
-  while (ci > 0 && row_max(ci) != top) --ci;
-  int si = d.speed.n - 1;
-  while (si > 0 && total(ci, si) != top) --si;
-  best.utility = top;
+  const int ci = static_cast<int>(last_max(total.rowwise().maxCoeff()));
+  const int si = static_cast<int>(last_max(total.row(ci).transpose()));
+  Decision best;
+  best.ok = true;
+  best.utility = total(ci, si);
   best.course_index = ci;
   best.speed_index = si;
   best.course = d.course.value(best.course_index);

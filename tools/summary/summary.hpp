@@ -1,6 +1,7 @@
 #pragma once
-// summary.json of a run (ARCHITECTURE.md section 8), computed from the run's LCM logs alone,
-// so both hosts are summarised by the same code from the same evidence.
+// summary.json of a run (ARCHITECTURE.md section 8), tallied from the run's LCM log events:
+// read back from the logs (process host), or live as the in-process host writes them. The same
+// code and the same evidence for both hosts.
 
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>

@@ -23,24 +23,33 @@ fs::path scratch(const std::string& name) {
 
 // Writes `n` events, event k on channel "CH<k % 3>" with k + 5 bytes of data, timestamp 1000 k;
 // returns each event's start offset and, last, the file size.
-std::vector<int64_t> write_log(const fs::path& p, int n) {
+// Writes n events with the given payloads and channels; returns each event's start offset and,
+// last, the file size.
+template <class Payload, class Channel>
+std::vector<int64_t> write_events(const fs::path& p, int n, Payload payload, Channel channel) {
   std::vector<int64_t> offsets;
   {
     lcm::LogFile log(p.string(), "w");
     EXPECT_TRUE(log.good());
     for (int k = 0; k < n; ++k) {
-      std::vector<uint8_t> data(static_cast<size_t>(k + 5), static_cast<uint8_t>(k));
+      const std::vector<uint8_t> data = payload(k);
       lcm::LogEvent ev;
       ev.timestamp = 1000 * k;
-      ev.channel = "CH" + std::to_string(k % 3);
+      ev.channel = channel(k);
       ev.datalen = static_cast<int32_t>(data.size());
-      ev.data = data.data();
+      ev.data = const_cast<uint8_t*>(data.data());
       offsets.push_back(ftello(log.getFilePtr()));
       EXPECT_EQ(log.writeEvent(&ev), 0);
     }
   }
   offsets.push_back(static_cast<int64_t>(fs::file_size(p)));
   return offsets;
+}
+
+std::vector<int64_t> write_log(const fs::path& p, int n) {
+  return write_events(
+      p, n, [](int k) { return std::vector<uint8_t>(static_cast<size_t>(k + 5), static_cast<uint8_t>(k)); },
+      [](int k) { return "CH" + std::to_string(k % 3); });
 }
 
 void cut(const fs::path& p, int64_t size) { fs::resize_file(p, static_cast<uintmax_t>(size)); }
@@ -105,25 +114,15 @@ TEST(LogReader, ALogCutInsideAnEventKeepsEveryEventBeforeIt) {
 // Larger than the reader's 1 MiB window several times over: events of 1 to 4000 bytes and, as
 // event 700, one of 3 MiB; each event's bytes derive from its number.
 std::vector<int64_t> write_big_log(const fs::path& p, int n) {
-  std::vector<int64_t> offsets;
-  {
-    lcm::LogFile log(p.string(), "w");
-    EXPECT_TRUE(log.good());
-    for (int k = 0; k < n; ++k) {
-      const size_t size = k == 700 ? size_t{3} << 20 : static_cast<size_t>(1 + (k * 7919) % 4000);
-      std::vector<uint8_t> data(size);
-      for (size_t i = 0; i < size; ++i) data[i] = static_cast<uint8_t>(k + i);
-      lcm::LogEvent ev;
-      ev.timestamp = 1000 * k;
-      ev.channel = "CHANNEL_NUMBER_" + std::to_string(k % 5);
-      ev.datalen = static_cast<int32_t>(data.size());
-      ev.data = data.data();
-      offsets.push_back(ftello(log.getFilePtr()));
-      EXPECT_EQ(log.writeEvent(&ev), 0);
-    }
-  }
-  offsets.push_back(static_cast<int64_t>(fs::file_size(p)));
-  return offsets;
+  return write_events(
+      p, n,
+      [](int k) {
+        const size_t size = k == 700 ? size_t{3} << 20 : static_cast<size_t>(1 + (k * 7919) % 4000);
+        std::vector<uint8_t> data(size);
+        for (size_t i = 0; i < size; ++i) data[i] = static_cast<uint8_t>(k + i);
+        return data;
+      },
+      [](int k) { return "CHANNEL_NUMBER_" + std::to_string(k % 5); });
 }
 
 bool is_big_log_event(const lcm::LogEvent& ev, int k) {
