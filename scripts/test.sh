@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs, builds (warnings are errors) and runs every test with CTest.
+# Installs, builds (warnings are errors) and runs every test with CTest, but the long ones
+# (label "long": scripts/long_tests.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 FOREHAND_WERROR=ON scripts/setup.sh
 cd build
-ctest --output-on-failure -j2 "$@"
+ctest --output-on-failure -j2 -LE long "$@"

@@ -11,6 +11,12 @@ target_compile_definitions(unit_tests PRIVATE
   FOREHAND_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# Long property tests, label "long": not in the default run (scripts/test.sh excludes the label),
+# run by scripts/long_tests.sh. The full 1000-encounter COLREGS stress test (the default run does
+# its first 100).
+add_test(NAME long.colregs_stress COMMAND unit_tests --gtest_filter=Shards/ColregsStress.*)
+set_tests_properties(long.colregs_stress PROPERTIES ENVIRONMENT "FOREHAND_STRESS_ENCOUNTERS=1000" LABELS long TIMEOUT 3600)
+
 add_subdirectory(integration)
 
 # Real Cyclone DDS on loopback, in its own binary: only bridges and these tests link DDS.

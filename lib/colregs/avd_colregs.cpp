@@ -67,6 +67,7 @@ StepResult AvdColregs::step(const ivp::Domain& d, const cpa::Track& os, const cp
   r.outcome = StepOutcome::objective;
   r.pwt = r.relevance * p_.pwt;
   r.values = std::move(of.values);
+  r.constraints = std::move(of.constraints);
   return r;
 }
 

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "colregs/contact_state.hpp"
 #include "colregs/mode.hpp"
@@ -33,6 +34,7 @@ struct StepResult {
   double pwt = 0;        // relevance x params.pwt, when outcome == objective
   ObjectiveStatus objective_status = ObjectiveStatus::no_mode;
   ivp::Grid values;      // [0, 100] when outcome == objective, else empty
+  std::vector<ivp::Constraint> constraints;  // with values: hard limits for the helm's solver
   std::string message;   // the reason, for no_safe_option and completed
 };
 

@@ -36,6 +36,14 @@ ContactState contact_state(const cpa::Track& os, const cpa::Track& cn) {
   s.os_crosses_cn = fwd.line_crossing(os.heading, os.speed);
   s.cn_crosses_os = rev.line_crossing(cn.heading, cn.speed);
   s.os_cpa_dist = fwd.cpa_distance(os.heading, os.speed, kCpaHorizon);
+  // A crossing or passing beyond the horizon is no crossing: a course 1 deg off parallel would
+  // otherwise "cross astern" a thousand seconds from now and swing the side tests.
+  for (cpa::LineCrossing* x : {&s.os_crosses_cn, &s.cn_crosses_os}) {
+    if (x->crosses && x->time > kCpaHorizon) *x = cpa::LineCrossing{};
+  }
+  for (cpa::BeamPassing* b : {&s.os_passes_cn, &s.cn_passes_os}) {
+    if (b->passes && b->time > kCpaHorizon) *b = cpa::BeamPassing{};
+  }
   return s;
 }
 

@@ -34,6 +34,7 @@ struct ContactState {
   bool cn_fore_of_os = false, cn_aft_of_os = false, cn_port_of_os = false, cn_star_of_os = false;
   double rate_of_closure = 0;  // m/s, > 0 closing
   double bearing_rate = 0;     // deg/s of the bearing os -> cn
+  // Passings and crossings count only within kCpaHorizon (a later one is reported as none).
   cpa::BeamPassing os_passes_cn;   // ownship passes the contact's beam
   cpa::BeamPassing cn_passes_os;   // the contact passes ownship's beam
   cpa::LineCrossing os_crosses_cn;  // ownship crosses the contact's bow-stern line

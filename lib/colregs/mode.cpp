@@ -57,17 +57,26 @@ void ModeClassifier::update(const ContactState& s, std::optional<double> cn_turn
     standon_heading_ = s.os.heading;
     standon_speed_ = s.os.speed;
   }
+  // The encounter's reference: ownship's course and speed when it first engaged. Side tests
+  // ("no alteration to port") measure from it, so the allowed set does not turn with ownship.
+  if (!have_ref_ && mode_ != Mode::none) {
+    have_ref_ = true;
+    ref_heading_ = s.os.heading;
+    ref_speed_ = s.os.speed;
+  }
 }
 
 // Rule 13, ownship overtaking: ownship abaft the contact's beam and on a track that passes it.
 void ModeClassifier::check_overtaking(const ContactState& s) {
-  if (s.range >= p_.pwt_outer_dist || s.opening()) return reset();
+  if (s.range >= p_.pwt_outer_dist) return reset();
   const double abaft_min = 180 - p_.overtaking_bng_range;
   const double abaft_max = 180 + p_.overtaking_bng_range;
   if (mode_ == Mode::overtaking) {
-    // Drawn ahead to within 22.5 deg of the contact's bow: Rule 13(d) keeps us clear, as cpa.
-    const double ahead = 90 - p_.overtaking_bng_range;
-    if (s.cn_os_rel_bng > 360 - ahead || s.cn_os_rel_bng < ahead) return reset(Mode::cpa);
+    // Rule 13(d): ownship stays the overtaking vessel until it is past and clear. Past the
+    // contact's beam it only has to keep the CPA (cpa). A range opening because ownship slowed
+    // does not end the duty: the objective then asks for a passing track, so ownship cannot
+    // settle astern and follow.
+    if (s.cn_os_rel_bng < 90 || s.cn_os_rel_bng > 270) return reset(Mode::cpa);
     constexpr double kThrash = 5;  // deg of hysteresis before switching the passing side
     if (submode_ == Submode::port) {
       if (s.os_cn_rel_bng > 180 && s.os_cn_rel_bng < 360 - kThrash) submode_ = Submode::starboard;
@@ -76,8 +85,14 @@ void ModeClassifier::check_overtaking(const ContactState& s) {
     }
     return;
   }
-  if (s.cn_os_rel_bng < abaft_min || s.cn_os_rel_bng > abaft_max || !s.os_passes_cn.passes) return reset();
-  set(Mode::overtaking, s.cn_port_of_os ? Submode::starboard : Submode::port);
+  if (s.opening() || s.cn_os_rel_bng < abaft_min || s.cn_os_rel_bng > abaft_max || !s.os_passes_cn.passes) {
+    return reset();
+  }
+  // Pass on the side ownship is already on; from dead astern (within kDeadAstern deg of the bow
+  // line) on the contact's starboard side, keeping to starboard as a later give-way would.
+  constexpr double kDeadAstern = 10;
+  const double off = geom::angle180(s.os_cn_rel_bng);
+  set(Mode::overtaking, std::fabs(off) <= kDeadAstern || off < 0 ? Submode::starboard : Submode::port);
 }
 
 // Rule 14: nearly reciprocal courses, each within the other's bow sector.
@@ -107,6 +122,8 @@ void ModeClassifier::check_standon_ot(const ContactState& s) {
   const bool already = mode_ == Mode::standon_ot;
   if (already) {
     if (crossed_ || s.opening()) return reset();
+    // In extremis ends when the danger is past: ownship's own CPA is clear again.
+    if (submode_ == Submode::inextremis && s.os_cpa_dist >= p_.max_util_cpa_dist) return reset(Mode::cpa);
   } else {
     const double abaft_min = 180 - p_.overtaking_bng_range;
     const double abaft_max = 180 + p_.overtaking_bng_range;
@@ -116,7 +133,7 @@ void ModeClassifier::check_standon_ot(const ContactState& s) {
   }
   mode_ = Mode::standon_ot;
   if (already && submode_ == Submode::inextremis) return;
-  if (s.range <= p_.max_util_cpa_dist && s.os_cpa_dist <= p_.min_util_cpa_dist) {
+  if (s.range <= p_.standon_act_range() && s.os_cpa_dist <= p_.min_util_cpa_dist) {
     submode_ = Submode::inextremis;
   } else {
     submode_ = s.cn_port_of_os ? Submode::port : Submode::starboard;
@@ -157,6 +174,9 @@ void ModeClassifier::check_standon(const ContactState& s, std::optional<double> 
   if (already) {
     if (crossed_) return reset();
     if (s.range > p_.min_util_cpa_dist && s.opening()) return reset();
+    // Having acted in extremis, ownship no longer stands on; once its CPA is clear it only keeps
+    // clear (cpa) instead of resuming a course that led into the danger.
+    if (submode_ == Submode::inextremis && s.os_cpa_dist >= p_.max_util_cpa_dist) return reset(Mode::cpa);
   }
   // Entry (and, once in, the condition for re-assessing the submode); failing it changes nothing.
   if (s.os_cn_rel_bng < 180 + p_.overtaking_bng_range || s.cn_os_rel_bng > 180 - p_.overtaking_bng_range) return;
@@ -165,7 +185,7 @@ void ModeClassifier::check_standon(const ContactState& s, std::optional<double> 
   if (!already) submode_ = Submode::unsure;
 
   if (already && submode_ == Submode::inextremis) return;
-  if (s.range <= p_.max_util_cpa_dist && s.os_cpa_dist <= p_.min_util_cpa_dist) {
+  if (s.range <= p_.standon_act_range() && s.os_cpa_dist <= p_.min_util_cpa_dist) {
     submode_ = Submode::inextremis;
     return;
   }

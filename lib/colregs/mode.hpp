@@ -46,10 +46,15 @@ std::string_view to_string(Submode s);
 /// Where V19's code and its evident intent differ we follow the intent (spec 5.4 text):
 /// * StandOn bow / stern submodes are sticky and neither is terminal. (V19 resets the submode to
 ///   "unsure" just before these checks, so in the code they are recomputed every iteration.)
-/// * inextremis is sticky while the stand-on mode lasts ("once in extremis, retain authority to
-///   manoeuvre", V19's comment; its code recomputes it each iteration, so a vessel that opened the
-///   CPA would resume standing on straight back into danger).
+/// * inextremis is sticky ("once in extremis, retain authority to manoeuvre", V19's comment; its
+///   code recomputes it each iteration) until ownship's CPA on its current course reaches
+///   max_util_cpa_dist: then the mode is cpa, never stand-on again, since resuming the old course
+///   would lead back into the danger.
+/// * Overtaking (Rule 13(d)) lasts until ownship is forward of the contact's beam (then cpa), not
+///   until the range opens: a vessel that slowed behind the contact is still the overtaking one.
+///   From dead astern it passes on the contact's starboard side.
 /// * Overtaking released to cpa gets submode none (V19 writes "cpa" into the submode).
+/// * Crossings and passings in ContactState count only within kCpaHorizon.
 class ModeClassifier {
  public:
   /// Throws std::invalid_argument (ColregsParams::validate) for bad parameters.
@@ -68,6 +73,11 @@ class ModeClassifier {
   /// Ownship heading (deg) and speed (m/s) recorded on entering standon or standon_ot.
   double standon_heading() const { return standon_heading_; }
   double standon_speed() const { return standon_speed_; }
+  /// The encounter's reference course (deg) and speed (m/s): ownship's at the first update whose
+  /// mode was not none. Side rules measure alterations from it. 0 before then (has_ref() false).
+  bool has_ref() const { return have_ref_; }
+  double ref_heading() const { return ref_heading_; }
+  double ref_speed() const { return ref_speed_; }
   const ColregsParams& params() const { return p_; }
 
   /// Forces the mode and submode (MOOS's avoid_mode / avoid_submode parameters).
@@ -92,6 +102,9 @@ class ModeClassifier {
   bool crossed_ = false;
   double standon_heading_ = 0;
   double standon_speed_ = 0;
+  bool have_ref_ = false;
+  double ref_heading_ = 0;
+  double ref_speed_ = 0;
 };
 
 }  // namespace forehand::colregs

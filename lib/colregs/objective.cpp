@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -77,65 +78,119 @@ ivp::Grid cpa_objective(const ivp::Domain& d, const cpa::CourseTable& courses, c
   return graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 25);
 }
 
+namespace {
+
+// headon_objective from the CPA grid already computed for it.
+ivp::Grid headon_values(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
+                        const cpa::CpaEngine& engine, const ivp::Grid& cpa, double min_u, double max_u) {
+  ivp::Grid out = graded(cpa, min_u, max_u, 25);
+  const double r0 = s.range > 0 ? geom::rad_to_deg(-2.0 * std::max(0.0, s.cn.speed) / s.range) : 0.0;
+  if (!(r0 < 0)) return out;
+  for (int ci = 0; ci < d.course.n; ++ci) {
+    const geom::Vec2 u = courses.unit(ci);
+    for (int si = 0; si < d.speed.n; ++si) {
+      if (!(out(ci, si) > 0)) continue;
+      const double r = engine.bearing_rate(u, d.speed.value(si));
+      if (r < 0) out(ci, si) += 100 * std::min(1.0, r / r0);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 ivp::Grid headon_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
                            double min_u, double max_u, double horizon) {
   check_table(d, courses);
   const cpa::CpaEngine engine(s.os.pos, s.cn);
-  ivp::Grid out = graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 25);
-  const double r0 = s.range > 0 ? geom::rad_to_deg(-2.0 * std::max(0.0, s.cn.speed) / s.range) : 0.0;
-  for (int ci = 0; ci < d.course.n; ++ci) {
-    const geom::Vec2 u = courses.unit(ci);
-    for (int si = 0; si < d.speed.n; ++si) {
-      const double v = d.speed.value(si);
-      if (engine.beam_passing(u, v).starboard() || (s.os_port_of_cn && engine.line_crossing(u, v).bow())) {
-        out(ci, si) = 0;
-        continue;
-      }
-      if (r0 < 0 && out(ci, si) > 0) {
-        const double r = engine.bearing_rate(u, v);
-        if (r < 0) out(ci, si) += 100 * std::min(1.0, r / r0);
-      }
-    }
-  }
-  return out;
-}
-
-ivp::Grid giveway_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
-                            Submode submode, double min_u, double max_u, double horizon) {
-  check_table(d, courses);
-  const cpa::CpaEngine engine(s.os.pos, s.cn);
-  ivp::Grid out = graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 25);
-  if (submode != Submode::stern && submode != Submode::bow) return out;
-  for (int ci = 0; ci < d.course.n; ++ci) {
-    const geom::Vec2 u = courses.unit(ci);
-    const bool starboard_turn = geom::angle180(d.course.value(ci) - s.os.heading) > 0;
-    for (int si = 0; si < d.speed.n; ++si) {
-      const cpa::LineCrossing x = engine.line_crossing(u, d.speed.value(si));
-      const bool ok = submode == Submode::stern ? !x.bow() && (starboard_turn || x.stern())
-                                                : !starboard_turn || x.bow();
-      if (!ok) out(ci, si) = 0;
-    }
-  }
-  return out;
+  return headon_values(d, courses, s, engine, engine.cpa_grid(courses, d.speed, horizon), min_u, max_u);
 }
 
 ivp::Grid overtaking_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
-                               Submode submode, double min_u, double max_u, double horizon) {
+                               double min_u, double max_u, double horizon) {
   check_table(d, courses);
   const cpa::CpaEngine engine(s.os.pos, s.cn);
-  ivp::Grid out = graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 15);
-  if (submode != Submode::port && submode != Submode::starboard) return out;
+  return graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 15);
+}
+
+namespace {
+
+// Courses by their side of `ref`: -1 more than tol to port, +1 more than tol to starboard, else 0.
+int side_of(double course, double ref, double tol) {
+  const double off = geom::angle180(course - ref);
+  return off < -tol ? -1 : off > tol ? 1 : 0;
+}
+
+ivp::Mask course_mask(const ivp::Domain& d, double ref, double tol, int forbidden_side) {
+  ivp::Mask m(d.course.n, d.speed.n);
+  for (int ci = 0; ci < d.course.n; ++ci) m.row(ci).setConstant(side_of(d.course.value(ci), ref, tol) != forbidden_side);
+  return m;
+}
+
+bool within(const cpa::LineCrossing& x, double horizon) { return x.crosses && x.time <= horizon; }
+bool within(const cpa::BeamPassing& b, double horizon) { return b.passes && b.time <= horizon; }
+
+}  // namespace
+
+ivp::Mask no_port_alteration(const ivp::Domain& d, double ref, double tol) { return course_mask(d, ref, tol, -1); }
+ivp::Mask no_starboard_alteration(const ivp::Domain& d, double ref, double tol) { return course_mask(d, ref, tol, 1); }
+
+ivp::Mask headon_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s, double ref,
+                      double tol, double horizon) {
+  check_table(d, courses);
+  const cpa::CpaEngine engine(s.os.pos, s.cn);
+  ivp::Mask m = no_port_alteration(d, ref, tol);
+  for (int ci = 0; ci < d.course.n; ++ci) {
+    if (!m(ci, 0)) continue;
+    const geom::Vec2 u = courses.unit(ci);
+    for (int si = 0; si < d.speed.n; ++si) {
+      const double v = d.speed.value(si);
+      const cpa::BeamPassing pass = engine.beam_passing(u, v);
+      const bool stbd_to_stbd = within(pass, horizon) && pass.starboard();
+      const cpa::LineCrossing x = engine.line_crossing(u, v);
+      const bool ahead = s.os_port_of_cn && within(x, horizon) && x.bow();
+      m(ci, si) = !stbd_to_stbd && !ahead;
+    }
+  }
+  return m;
+}
+
+ivp::Mask giveway_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
+                       Submode submode, double ref, double tol, double horizon) {
+  check_table(d, courses);
+  ivp::Mask m = no_port_alteration(d, ref, tol);
+  if (submode != Submode::stern) return m;
+  const cpa::CpaEngine engine(s.os.pos, s.cn);
+  for (int ci = 0; ci < d.course.n; ++ci) {
+    if (!m(ci, 0)) continue;
+    const geom::Vec2 u = courses.unit(ci);
+    for (int si = 0; si < d.speed.n; ++si) {
+      const cpa::LineCrossing x = engine.line_crossing(u, d.speed.value(si));
+      m(ci, si) = !(within(x, horizon) && x.bow());
+    }
+  }
+  return m;
+}
+
+ivp::Mask overtaking_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
+                          Submode submode, double horizon) {
+  check_table(d, courses);
+  const cpa::CpaEngine engine(s.os.pos, s.cn);
+  ivp::Mask m(d.course.n, d.speed.n);
   for (int ci = 0; ci < d.course.n; ++ci) {
     const geom::Vec2 u = courses.unit(ci);
     for (int si = 0; si < d.speed.n; ++si) {
       const double v = d.speed.value(si);
-      if (v <= 0) continue;  // stopping keeps its utility (AOF_R13)
+      if (v <= 0) {
+        m(ci, si) = true;
+        continue;
+      }
       const cpa::BeamPassing pass = engine.beam_passing(u, v);
-      const bool wrong_side = submode == Submode::port ? pass.starboard() : pass.port();
-      if (wrong_side) out(ci, si) = 0;
+      const bool side_ok = submode == Submode::port ? pass.port() : submode == Submode::starboard ? pass.starboard() : true;
+      m(ci, si) = within(pass, horizon) && side_ok;
     }
   }
-  return out;
+  return m;
 }
 
 ivp::Grid standon_objective(const ivp::Domain& d, double heading, double speed) {
@@ -166,51 +221,102 @@ std::string_view to_string(ObjectiveStatus s) {
   return "?";
 }
 
+namespace {
+
+constexpr double kSpeedSlack = 0.2;  // m/s over the stand-on speed that is not a speed-up
+
+std::string fixed1(double v) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(1);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
 ModeObjective mode_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ColregsParams& p,
                              const ModeClassifier& modes, const ContactState& s) {
   const double min_u = effective_min_util(s.range, p);
   const double max_u = p.max_util_cpa_dist;
-  const auto plain = [&] { return cpa_objective(d, courses, s, min_u, max_u, kCpaHorizon); };
+  const double ref = modes.has_ref() ? modes.ref_heading() : s.os.heading;
+  const double tol = p.port_turn_tolerance;
 
-  ivp::Grid shaped;
-  bool rule_shaped = false;  // a COLREGS-shaped CPA function that may be relaxed to the plain one
-  switch (modes.mode()) {
+  ModeObjective out;
+  const Mode mode = modes.mode();
+  if (mode == Mode::none) return {};
+  const bool inextremis = modes.submode() == Submode::inextremis;
+  const bool standing_on = (mode == Mode::standon || mode == Mode::standon_ot) && !inextremis;
+  // Rule 17(a)(i): the stand-on vessel keeps course and speed while the other gives way: no CPA
+  // constraint (it would make it manoeuvre first).
+  const bool safety = !standing_on;
+  const bool giveway_role = mode == Mode::headon || mode == Mode::giveway || mode == Mode::overtaking;
+  const double horizon = mode == Mode::headon || mode == Mode::overtaking ? p.time_on_leg : kCpaHorizon;
+  check_table(d, courses);
+  const cpa::CpaEngine engine(s.os.pos, s.cn);
+  ivp::Grid cpa;  // one CPA grid for the values and every mask
+  if (!standing_on) cpa = engine.cpa_grid(courses, d.speed, horizon);
+
+  std::optional<ivp::Constraint> rule;
+  switch (mode) {
     case Mode::none:
       return {};
     case Mode::cpa:
-      shaped = plain();
+      out.values = graded(cpa, min_u, max_u, 25);
       break;
     case Mode::headon:
-      shaped = headon_objective(d, courses, s, min_u, max_u, p.time_on_leg);
-      rule_shaped = true;
+      out.values = headon_values(d, courses, s, engine, cpa, min_u, max_u);
+      rule = ivp::Constraint{ivp::Tier::rule, headon_rule(d, courses, s, ref, tol, horizon),
+                             "head-on: starboard, port to port (ref " + fixed1(ref) + ")"};
       break;
     case Mode::giveway:
-      shaped = giveway_objective(d, courses, s, modes.submode(), min_u, max_u, kCpaHorizon);
-      rule_shaped = true;
+      out.values = graded(cpa, min_u, max_u, 25);
+      rule = ivp::Constraint{ivp::Tier::rule, giveway_rule(d, courses, s, modes.submode(), ref, tol, horizon),
+                             std::string("give-way: no port alteration") +
+                                 (modes.submode() == Submode::stern ? ", astern" : "") + " (ref " + fixed1(ref) + ")"};
       break;
     case Mode::overtaking:
-      shaped = overtaking_objective(d, courses, s, modes.submode(), min_u, max_u, p.time_on_leg);
-      rule_shaped = true;
+      out.values = graded(cpa, min_u, max_u, 15);
+      rule = ivp::Constraint{ivp::Tier::rule, overtaking_rule(d, courses, s, modes.submode(), horizon),
+                             "overtaking: pass on the " + std::string(to_string(modes.submode())) + " side"};
       break;
     case Mode::standon:
     case Mode::standon_ot:
-      shaped = modes.submode() == Submode::inextremis
-                   ? plain()
-                   : standon_objective(d, modes.standon_heading(), modes.standon_speed());
+      if (inextremis) {
+        out.values = graded(cpa, min_u, max_u, 25);
+        const bool to_port = s.cn_port_of_os;  // Rule 17(c): never turn towards the contact's side
+        ivp::Mask m = to_port ? no_port_alteration(d, ref, tol) : no_starboard_alteration(d, ref, tol);
+        std::string what = std::string("in extremis: no ") + (to_port ? "port" : "starboard") + " alteration";
+        if (mode == Mode::standon_ot) {
+          // Being overtaken: get out of the overtaker's way, never race it ahead.
+          for (int si = 0; si < d.speed.n; ++si) {
+            if (d.speed.value(si) > modes.standon_speed() + kSpeedSlack) m.col(si).setConstant(false);
+          }
+          what += ", no speed-up";
+        }
+        rule = ivp::Constraint{ivp::Tier::rule, std::move(m), what + " (ref " + fixed1(ref) + ")"};
+      } else {
+        out.values = standon_objective(d, modes.standon_heading(), modes.standon_speed());
+      }
       break;
   }
 
-  if (shaped.size() > 0 && shaped.maxCoeff() > 0) {
-    return {ObjectiveStatus::ok, ivp::normalized(shaped, 0, 100), ""};
+  ivp::Mask safe;
+  if (safety) safe = cpa >= min_u;
+  if (safety && !safe.any()) {
+    out.status = ObjectiveStatus::no_safe_option;
+    out.values = ivp::Grid();
+    out.reason = "no safe option: in mode " + std::string(to_string(mode)) +
+                 " no course and speed keeps the CPA to the contact at or above " + fixed1(min_u) + " m (range " +
+                 fixed1(s.range) + " m)";
+    return out;
   }
-  if (rule_shaped) {
-    ivp::Grid fallback = plain();
-    if (fallback.maxCoeff() > 0) return {ObjectiveStatus::relaxed_to_cpa, ivp::normalized(fallback, 0, 100), ""};
-  }
-  std::ostringstream why;
-  why << "no safe option: in mode " << to_string(modes.mode()) << " no course and speed keeps the CPA to the contact"
-      << " at or above " << min_u << " m (range " << s.range << " m)";
-  return {ObjectiveStatus::no_safe_option, ivp::Grid(), why.str()};
+  out.status = rule && safety && !(rule->allowed && safe).any() ? ObjectiveStatus::relaxed_to_cpa : ObjectiveStatus::ok;
+  if (giveway_role) out.constraints.push_back({ivp::Tier::ample, cpa >= max_u, "CPA >= " + fixed1(max_u) + " m"});
+  if (rule) out.constraints.push_back(std::move(*rule));
+  if (safety) out.constraints.push_back({ivp::Tier::safety, std::move(safe), "CPA >= " + fixed1(min_u) + " m"});
+  if (out.values.size() > 0 && out.values.maxCoeff() > 0) out.values = ivp::normalized(out.values, 0, 100);
+  return out;
 }
 
 }  // namespace forehand::colregs

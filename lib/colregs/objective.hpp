@@ -41,28 +41,42 @@ bool is_complete(double range, const ColregsParams& p);
 ivp::Grid cpa_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
                         double min_u, double max_u, double horizon);
 
-/// headon mode (AOF_R14, Rule 14). 0 where the candidate passes the contact's beam on its starboard
-/// side (a starboard-to-starboard pass), and 0 where ownship is on the contact's port side and the
-/// candidate crosses the contact's bow (crossing ahead to starboard). Elsewhere cpa_utility plus a
-/// bearing-rate reward for making the contact draw left: with r the candidate's bearing rate and
-/// r0 = -2 v_cn / R (deg/s, both vessels turning square to the line of sight to their starboard at
-/// the contact's speed), 100 min(1, r / r0) when r0 < 0 and r < 0, else 0. Values lie in [0, 200].
-/// Unlike a literal reading of spec 5.5 the reward is added only where the CPA utility is > 0, so
-/// a candidate inside the collision distance never scores on bearing rate alone.
+/// headon mode (AOF_R14, Rule 14): cpa_utility plus a bearing-rate reward for making the contact
+/// draw left: with r the candidate's bearing rate and r0 = -2 v_cn / R (deg/s, both vessels turning
+/// square to the line of sight to their starboard at the contact's speed), 100 min(1, r / r0) when
+/// r0 < 0 and r < 0, else 0, added only where the CPA utility is > 0. Values in [0, 200]. The
+/// rule itself (which passes are allowed) is headon_rule().
 ivp::Grid headon_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
                            double min_u, double max_u, double horizon);
 
-/// giveway mode (AOF_R16, Rules 15/16). A candidate is a starboard turn when its course lies in
-/// (0, 180] degrees clockwise of ownship's heading (holding the heading is not a starboard turn).
-/// Submode stern: 0 if it crosses the contact's bow; a non-starboard candidate must also cross the
-/// contact's stern line. Submode bow: a starboard turn must cross the bow. Survivors get cpa_utility.
-ivp::Grid giveway_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
-                            Submode submode, double min_u, double max_u, double horizon);
-
-/// overtaking mode (AOF_R13, Rule 13): overtaking_utility, then 0 where a moving candidate passes the
-/// contact's beam on the side other than `submode` (port or starboard; other submodes: no side rule).
+/// overtaking mode (AOF_R13): overtaking_utility of the CPA within `horizon`.
 ivp::Grid overtaking_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
-                               Submode submode, double min_u, double max_u, double horizon);
+                               double min_u, double max_u, double horizon);
+
+// The rules as masks (true = allowed). `ref` is the encounter's reference course (deg) and `tol`
+// the port_turn_tolerance: a course more than tol to port of ref is an alteration to port.
+// Crossings and passings count within `horizon` s only.
+
+/// Courses that are not an alteration to port of `ref` (every speed).
+ivp::Mask no_port_alteration(const ivp::Domain& d, double ref, double tol);
+/// Courses that are not an alteration to starboard of `ref` (every speed).
+ivp::Mask no_starboard_alteration(const ivp::Domain& d, double ref, double tol);
+
+/// Rule 14: no alteration to port, no starboard-to-starboard pass of the contact's beam, and
+/// (ownship on the contact's port side) no crossing of the contact's bow.
+ivp::Mask headon_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s, double ref,
+                      double tol, double horizon);
+
+/// Rules 15/16, the vessel on ownship's starboard side: never an alteration to port; submode stern
+/// also forbids crossing the contact's bow (pass astern). Other submodes: no alteration to port only.
+ivp::Mask giveway_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
+                       Submode submode, double ref, double tol, double horizon);
+
+/// Rule 13, keep clear and complete the pass: a moving candidate must pass the contact's beam
+/// within `horizon` on the submode's side (port or starboard; other submodes: either side), so
+/// neither following astern nor the wrong side is allowed. Stopping (speed 0) is allowed.
+ivp::Mask overtaking_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
+                          Submode submode, double horizon);
 
 /// standon / standon_ot (Rule 17, keep course and speed): course part 100 at `heading` (deg), 25 at
 /// +/-20 deg, 0 at 180 deg (linear between, circular); speed part 100 at `speed` (m/s), 50 at 0.1 and at
@@ -86,11 +100,20 @@ std::string_view to_string(ObjectiveStatus s);
 struct ModeObjective {
   ObjectiveStatus status = ObjectiveStatus::no_mode;
   ivp::Grid values;  // [0, 100] for ok and relaxed_to_cpa, else empty
+  /// Hard limits for the helm's solver (ivp::Constraint), with `values` for ok and relaxed_to_cpa:
+  /// * safety: CPA >= the collision distance (every mode but stand-on, which holds course and speed);
+  /// * rule: the mode's rule mask (headon, giveway, overtaking; in extremis: no turn towards the
+  ///   contact's side, Rule 17(c));
+  /// * ample: CPA >= max_util_cpa_dist, for the give-way roles (headon, giveway, overtaking): the
+  ///   give-way vessel acts early and substantially (Rules 8, 16) when it can.
+  std::vector<ivp::Constraint> constraints;
   std::string reason;
 };
 
-/// The objective for the classifier's current mode and submode (spec 5.5), normalised to [0, 100].
-/// Horizons: kCpaHorizon for cpa, giveway and inextremis; time_on_leg for headon and overtaking.
+/// The objective for the classifier's current mode and submode (spec 5.5), normalised to [0, 100],
+/// and its constraints. Horizons: kCpaHorizon for cpa, giveway and inextremis; time_on_leg for
+/// headon and overtaking. Status relaxed_to_cpa: this contact's rule and safety constraints
+/// together allow no point (the helm's solver will drop the rule; Rules 2(b), 17(b)).
 ModeObjective mode_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ColregsParams& p,
                              const ModeClassifier& modes, const ContactState& s);
 

@@ -49,6 +49,8 @@ void ColregsParams::validate() const {
   finite("time_on_leg", time_on_leg);
   finite("headon_abs_relbng_thresh", headon_abs_relbng_thresh);
   finite("overtaking_bng_range", overtaking_bng_range);
+  finite("port_turn_tolerance", port_turn_tolerance);
+  finite("inextremis_range", inextremis_range);
 
   if (pwt < 0) reject("pwt", "must be >= 0", pwt);
   if (pwt_inner_dist < 0) reject("pwt_inner_dist", "must be >= 0", pwt_inner_dist);
@@ -73,6 +75,12 @@ void ColregsParams::validate() const {
   }
   if (overtaking_bng_range < 0 || overtaking_bng_range > 90) {
     reject("overtaking_bng_range", "must be in [0, 90]", overtaking_bng_range);
+  }
+  if (inextremis_range != -1 && inextremis_range < min_util_cpa_dist) {
+    reject("inextremis_range", "must be -1 (auto) or >= min_util_cpa_dist", inextremis_range);
+  }
+  if (port_turn_tolerance < 0 || port_turn_tolerance > 45) {
+    reject("port_turn_tolerance", "must be in [0, 45]", port_turn_tolerance);
   }
 }
 

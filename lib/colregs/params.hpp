@@ -40,12 +40,26 @@ struct ColregsParams {
   double headon_abs_relbng_thresh = 12;  // deg; head-on when both |relative bearings| <= this
   double overtaking_bng_range = 67.5;    // deg; "abaft the beam" is 180 +/- this (Rule 13: 22.5
                                          // abaft), which also gives the crossing tests' 112.5 / 247.5
+  double inextremis_range = -1;          // m; Forehand's: the stand-on vessel may act (Rule 17(a)(ii))
+                                         // once within this range of a contact whose CPA is still
+                                         // below min_util_cpa_dist. -1: halfway between
+                                         // max_util_cpa_dist and pwt_outer_dist (V19 acts at
+                                         // max_util_cpa_dist, too late to act well at thesis speeds)
+  double port_turn_tolerance = 5;        // deg; Forehand's: a course up to this far to port of the
+                                         // encounter's reference course is not an "alteration to
+                                         // port" (grid step, PID overshoot); beyond it, forbidden
+                                         // where the rules forbid turning to port
 
   /// Throws std::invalid_argument naming the field and its allowed range when a value is out of
   /// range: every value finite; pwt >= 0; 0 <= pwt_inner_dist <= pwt_outer_dist <= completed_dist;
   /// 0 <= min_util_cpa_dist < max_util_cpa_dist; giveway_bow_dist == -1 or in
   /// [min_util_cpa_dist, max_util_cpa_dist] (MOOS clips it there; we refuse); turn_radius >= 0;
-  /// time_on_leg > 0; headon_abs_relbng_thresh in [0, 90]; overtaking_bng_range in [0, 90].
+  /// time_on_leg > 0; headon_abs_relbng_thresh in [0, 90]; overtaking_bng_range in [0, 90];
+  /// port_turn_tolerance in [0, 45]; inextremis_range -1 or >= min_util_cpa_dist.
+  /// The range within which the stand-on vessel may act (inextremis_range resolved).
+  double standon_act_range() const {
+    return inextremis_range < 0 ? (max_util_cpa_dist + pwt_outer_dist) / 2 : inextremis_range;
+  }
   void validate() const;
 };
 

@@ -1,5 +1,6 @@
 #include "ivp/objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -141,16 +142,67 @@ std::optional<Decision> solve_separable(const Domain& d, const std::vector<Objec
 }
 }  // namespace
 
+namespace {
+
+struct Held {
+  const Objective* of;
+  const Constraint* c;
+};
+
+// The constraints in force, in the order they are dropped: weakest tier first, then the lowest
+// priority, then the source name (so the order never depends on the order of the objectives).
+std::vector<Held> held_constraints(const Domain& d, const std::vector<Objective>& objectives) {
+  std::vector<Held> out;
+  for (const auto& of : objectives) {
+    if (!usable(d, of)) continue;
+    for (const auto& c : of.constraints) {
+      if (c.allowed.rows() == d.course.n && c.allowed.cols() == d.speed.n) out.push_back({&of, &c});
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Held& a, const Held& b) {
+    if (a.c->tier != b.c->tier) return a.c->tier < b.c->tier;
+    if (a.of->pwt != b.of->pwt) return a.of->pwt < b.of->pwt;
+    return a.of->source < b.of->source;
+  });
+  return out;
+}
+
+// The points allowed by held[from..]; drops constraints from the front until one is allowed.
+Mask allowed_points(const Domain& d, const std::vector<Held>& held, std::vector<std::string>& relaxed) {
+  for (size_t from = 0; from < held.size(); ++from) {
+    Mask all = Mask::Constant(d.course.n, d.speed.n, true);
+    for (size_t k = from; k < held.size(); ++k) all = all && held[k].c->allowed;
+    if (all.any()) return all;
+    relaxed.push_back(held[from].of->source + ": " + held[from].c->what);
+  }
+  return Mask::Constant(d.course.n, d.speed.n, true);
+}
+
+Decision decision_at(const Domain& d, const Grid& total, int ci, int si) {
+  Decision best;
+  best.ok = true;
+  best.utility = total(ci, si);
+  best.course_index = ci;
+  best.speed_index = si;
+  best.course = d.course.value(ci);
+  best.speed = d.speed.value(si);
+  return best;
+}
+
+}  // namespace
+
 Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   bool any = false;
   bool all_separable = true;
+  bool constrained = false;
   for (const auto& of : objectives) {
     if (!usable(d, of)) continue;
     any = true;
     all_separable = all_separable && of.values.separable();
+    constrained = constrained || !of.constraints.empty();
   }
   if (!any) return Decision{};
-  if (all_separable) {
+  if (all_separable && !constrained) {
     if (auto best = solve_separable(d, objectives)) return *best;
   }
   Grid total = Grid::Zero(d.course.n, d.speed.n);
@@ -175,16 +227,20 @@ Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   // maximum, then its highest speed index. Row maxima first (a vectorised pass over the
   // column-major grid), then two short scans, instead of a branchy scan of every cell.
   if (!total.allFinite()) return argmax_scan(d, total);  // NaN / inf: the cell-by-cell rules
+  if (constrained) {
+    std::vector<std::string> relaxed;
+    const Mask allowed = allowed_points(d, held_constraints(d, objectives), relaxed);
+    // Disallowed points sink below every allowed one; the same last-maximum rule then applies.
+    const Grid masked = allowed.select(total, -std::numeric_limits<double>::infinity());
+    const int ci = static_cast<int>(last_max(masked.rowwise().maxCoeff()));
+    const int si = static_cast<int>(last_max(masked.row(ci).transpose()));
+    Decision best = decision_at(d, total, ci, si);
+    best.relaxed = std::move(relaxed);
+    return best;
+  }
   const int ci = static_cast<int>(last_max(total.rowwise().maxCoeff()));
   const int si = static_cast<int>(last_max(total.row(ci).transpose()));
-  Decision best;
-  best.ok = true;
-  best.utility = total(ci, si);
-  best.course_index = ci;
-  best.speed_index = si;
-  best.course = d.course.value(best.course_index);
-  best.speed = d.speed.value(best.speed_index);
-  return best;
+  return decision_at(d, total, ci, si);
 }
 
 }  // namespace forehand::ivp

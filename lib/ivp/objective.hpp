@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ivp/domain.hpp"
@@ -56,11 +57,36 @@ class Function {
   bool separable_ = false;
 };
 
-/// A behavior's contribution: utilities over the grid, usually in [0,100], and its priority weight.
+/// Which grid points a behavior allows (true = allowed): rows course index, columns speed index.
+using Mask = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// How firmly a constraint holds. When the constraints of all objectives together allow no grid
+/// point, the solver drops them tier by tier, weakest first (ample, then rule, then safety), and
+/// within a tier from the lowest-priority objective up, until some point is allowed again.
+enum class Tier {
+  ample = 0,   // a comfortable margin (e.g. a give-way vessel passing at max_util_cpa_dist)
+  rule = 1,    // a rule of the road (e.g. never alter to port for a vessel on the starboard side)
+  safety = 2,  // no collision (a CPA of at least min_util_cpa_dist)
+};
+
+struct Constraint {
+  Tier tier = Tier::rule;
+  Mask allowed;  // the domain's size
+  std::string what;  // for status lines, e.g. "no port alteration (ref 0 deg)"
+};
+
+/// A behavior's contribution: utilities over the grid, usually in [0,100], and its priority weight,
+/// plus hard constraints on the decision that a weighted sum cannot outvote (several COLREGS
+/// obligations then give one manoeuvre that satisfies all of them, not a tug of war).
 struct Objective {
+  Objective() = default;
+  Objective(std::string src, double weight, Function f, std::vector<Constraint> limits = {})
+      : source(std::move(src)), pwt(weight), values(std::move(f)), constraints(std::move(limits)) {}
+
   std::string source;  // behavior name; also the tie-break order (alphabetical, as in MOOS)
   double pwt = 100;
   Function values;
+  std::vector<Constraint> constraints;
 };
 
 /// Rescales v linearly onto [lo, hi]; a flat function is returned unchanged.
@@ -88,6 +114,8 @@ struct Decision {
   double course = 0;    // degrees
   double speed = 0;     // m/s
   double utility = 0;   // weighted sum at the chosen point
+  /// Constraints dropped to find an allowed point, weakest first: "source: what" each.
+  std::vector<std::string> relaxed;
 };
 
 /// Exact argmax over the grid of sum(pwt_i * f_i). Functions with pwt <= 0 (or NaN) are dropped;
@@ -95,6 +123,9 @@ struct Decision {
 /// Ties go to the highest flattened index (course-major), mirroring IvP's upper-index rule, so
 /// the result never depends on the order objectives were added. When every function is
 /// separable, so is the sum: its course and speed lines are maximised apart, O(n + m).
+/// Constraints (of objectives with pwt > 0) limit the argmax to the points every one allows; when
+/// none is, they are dropped as Tier says and Decision::relaxed lists them. Constraints whose mask
+/// is not the domain's size are ignored.
 Decision solve(const Domain& d, const std::vector<Objective>& objectives);
 
 }  // namespace forehand::ivp

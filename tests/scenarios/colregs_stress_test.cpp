@@ -1,13 +1,16 @@
-// Randomised stress test: 1000 two-vessel encounters (speeds 1-5 m/s, random courses, both on a
+// Randomised stress test: two-vessel encounters (speeds 1-5 m/s, random courses, both on a
 // course to meet within 10 m of each other), both vessels running AvdColregs with the thesis's
 // batch 5/6 parameters. Every encounter must end without a collision (CPA < 5 m). Split into
 // shards so CTest spreads them over the cores; each shard prints its CPA distribution.
+// The default CTest run does the first 100 encounters; FOREHAND_STRESS_ENCOUNTERS=1000 (the
+// CTest test long.colregs_stress, label "long", run by scripts/long_tests.sh) does all 1000.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -17,8 +20,15 @@
 namespace forehand::scenario {
 namespace {
 
-constexpr int kEncounters = 1000;
+constexpr int kDefaultEncounters = 100;
 constexpr int kShards = 10;
+
+int encounter_count() {
+  const char* n = std::getenv("FOREHAND_STRESS_ENCOUNTERS");
+  if (!n) return kDefaultEncounters;
+  const int v = std::atoi(n);
+  return v > 0 ? v : kDefaultEncounters;
+}
 constexpr double kCollision = 5;
 
 struct RandomEncounter {
@@ -61,7 +71,7 @@ class ColregsStress : public ::testing::TestWithParam<int> {};
 TEST_P(ColregsStress, NoCollisionsInRandomEncounters) {
   const int shard = GetParam();
   std::vector<double> cpas;
-  for (int i = shard; i < kEncounters; i += kShards) {
+  for (int i = shard; i < encounter_count(); i += kShards) {
     const RandomEncounter e = draw(i);
     const EncounterResult r = run_encounter(e.vessels, e.duration, AvoidParams{}, true);
     cpas.push_back(r.cpa);

@@ -233,7 +233,7 @@ void HelmApp::iterate(double now) {
     if (!b.error().empty()) error = b.name() + ": " + b.error();
     if (b.just_completed() && !b.common().on_complete.empty()) completions.push_back(b.common().on_complete);
     if (grid && b.priority() > 0) {
-      objectives.push_back({b.name(), b.priority(), std::move(*grid)});
+      objectives.push_back({b.name(), b.priority(), std::move(*grid), b.take_constraints()});
       active_.push_back(b.name());
     }
   }
@@ -249,6 +249,7 @@ void HelmApp::iterate(double now) {
   } else {
     empty_iterations_ = 0;
     allstop_ = "clear";
+    relaxed_ = d.relaxed;
     publish_desired(now, d.course, d.speed, false);
   }
   for (const auto& verb : completions) apply(verb);
@@ -322,6 +323,8 @@ void HelmApp::report(app::Report& out) const {
   std::string act = "active:";
   for (const auto& a : active_) act += " " + a;
   out.lines.push_back(act);
+  // Constraints the last decision had to drop: obligations that could not all be met at once.
+  for (const auto& r : relaxed_) out.lines.push_back("relaxed: " + r);
   for (const auto& b : behaviors_) b->status(out.lines);
   if (!templates_.empty() || !ledger_.reports().empty()) {
     std::ostringstream cs;

@@ -79,6 +79,7 @@ class HelmApp : public app::App {
   std::string allstop_ = "clear";
   int empty_iterations_ = 0;
   std::vector<std::string> active_;
+  std::vector<std::string> relaxed_;  // constraints the last decision dropped (ivp::Decision::relaxed)
   double desired_heading_ = 0, desired_speed_ = 0;
   std::map<std::string, Visual> posted_visuals_;
   int64_t commands_ = 0;

@@ -20,10 +20,12 @@ namespace {
 
 struct Watch {
   std::map<std::string, fhmsg::nav_t> nav;
+  std::map<std::string, double> desired;
   std::vector<std::string> spawned;
   std::vector<std::string> allstops;
   void on_nav(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* n) { nav[n->name] = *n; }
-  void on_state(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::helm_state_t* s) {
+  void on_state(const std::string& vessel, const fhmsg::helm_state_t* s) {
+    desired[vessel] = s->desired_heading;
     for (const auto& a : s->active)
       if (a.rfind("avdcol_", 0) == 0 && std::find(spawned.begin(), spawned.end(), a) == spawned.end())
         spawned.push_back(a);
@@ -33,16 +35,28 @@ struct Watch {
   }
 };
 
+// HELM_STATE names no vessel: one small handler per vessel's bus says whose it is.
+struct StateHandler {
+  Watch* watch;
+  std::string vessel;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::helm_state_t* s) { watch->on_state(vessel, s); }
+};
+
 }  // namespace
 
-std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const AvoidParams& p) {
+std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const AvoidParams& p,
+                              const std::string& name, double duration) {
   std::ostringstream s;
-  s << "name: encounter\nshoreside:\n  comms: {comms_range: 1000, critical_range: 30, stale_time: 5}\n"
+  s << "name: " << name << "\n";
+  if (duration > 0) s << "duration: " << duration << "\n";
+  s << "shoreside:\n  comms: {comms_range: 1000, critical_range: 30, stale_time: 5}\n"
     << "  collisions: {encounter_range: 70, near_miss_range: 15, collision_range: 5}\nvessels:\n";
   int port = 7801;
   for (const auto& v : vessels) {
     s << "  - name: " << v.name << "\n    port: " << port++ << "\n    group: " << v.name << "\n"
-      << "    start: {x: " << v.start.x() << ", y: " << v.start.y() << ", heading: " << v.heading << "}\n"
+      << "    start: {x: " << v.start.x() << ", y: " << v.start.y() << ", heading: " << v.heading;
+    if (v.start_speed > 0) s << ", speed: " << v.start_speed;
+    s << "}\n"
       << "    helm:\n      start_deployed: true\n      startup_delay: 0\n      behaviors:\n"
       << "        - {type: waypoint, name: transit, mode: SURVEYING, points: [[" << v.goal.x() << ", " << v.goal.y()
       << "]], speed: " << v.speed << ", capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}\n";
@@ -62,9 +76,12 @@ EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, doubl
   host::InProcessHost h;
   tools::add_mission_apps(h, m);
   Watch w;
+  std::vector<StateHandler> states;
+  states.reserve(m.vessels.size());
   for (const auto& v : m.vessels) {
     h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
-    h.lcm(v.name).subscribe("HELM_STATE", &Watch::on_state, &w);
+    states.push_back({&w, v.name});
+    h.lcm(v.name).subscribe("HELM_STATE", &StateHandler::on, &states.back());
   }
   EncounterResult out;
   out.tracks.resize(vessels.size());
@@ -79,7 +96,8 @@ EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, doubl
         all = false;
         continue;
       }
-      out.tracks[i].push_back({t, {it->second.x, it->second.y}, it->second.heading, it->second.speed});
+      out.tracks[i].push_back({t, {it->second.x, it->second.y}, it->second.heading, it->second.speed,
+                               w.desired[vessels[i].name]});
     }
     if (all && vessels.size() >= 2) {
       const double r = (out.tracks[0].back().pos - out.tracks[1].back().pos).norm();

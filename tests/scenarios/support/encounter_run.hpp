@@ -17,6 +17,7 @@ struct EncounterVessel {
   geom::Vec2 goal{0, 0};   // one waypoint, reached and held on the way
   double speed = 2;        // waypoint speed, m/s
   bool avoids = true;      // carries the avd_colregs template
+  double start_speed = 0;  // m/s at t = 0
 };
 
 /// The avd_colregs template parameters (defaults: the thesis's batch 5/6 values).
@@ -29,6 +30,7 @@ struct Sample {
   double t = 0;
   geom::Vec2 pos{0, 0};
   double heading = 0, speed = 0;
+  double desired_heading = 0;  // the helm's latest decision, deg
 };
 
 struct EncounterResult {
@@ -39,8 +41,10 @@ struct EncounterResult {
   std::vector<std::string> allstops;        // distinct all-stop reasons other than "clear" after start-up
 };
 
-/// The mission text used (for failure messages).
-std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const AvoidParams& p);
+/// The mission text used (for failure messages, and the files of missions/colregs/): mission
+/// `name`, and a `duration` line when duration > 0.
+std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const AvoidParams& p,
+                              const std::string& name = "encounter", double duration = 0);
 
 /// Runs up to `duration` s. With stop_when_clear, stops early once vessels 0 and 1 have passed
 /// their closest point and are opening beyond 1.1 x completed_dist (every avoidance completed).

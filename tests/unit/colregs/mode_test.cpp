@@ -101,7 +101,9 @@ INSTANTIATE_TEST_SUITE_P(
     Overtaking, ColregsModeEntry,
     ::testing::Values(
         // Bearing 0 is starboard only, so the contact is "to starboard": pass its port side.
-        ModeCase{"DeadAstern", 0, 180, 80, 3, 1, Mode::overtaking, Submode::port},
+        // From dead astern the pass is on the contact's starboard side (Forehand's choice).
+        ModeCase{"DeadAstern", 0, 180, 80, 3, 1, Mode::overtaking, Submode::starboard},
+        ModeCase{"ContactOnOurStarboardBow", 15, 195, 80, 3, 1, Mode::overtaking, Submode::port},
         ModeCase{"SectorInside", 292.6, 112.6, 80, 3, 1, Mode::overtaking, Submode::starboard},
         // 112.4: StandOn's bearings hold, but on parallel tracks the contact never crosses our line.
         ModeCase{"SectorOutside", 292.4, 112.4, 80, 3, 1, Mode::cpa, std::nullopt},
@@ -116,7 +118,8 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     BeingOvertaken, ColregsModeEntry,
     ::testing::Values(
-        ModeCase{"DeadAstern", 180, 0, 80, 1, 3, Mode::standon_ot, Submode::port},  // 180 is port too
+        // 180 is port too; at 95 m, beyond standon_act_range (87.5 m), not yet in extremis.
+        ModeCase{"DeadAstern", 180, 0, 95, 1, 3, Mode::standon_ot, Submode::port},
         // Abeam distance 60 sin 112.6 = 55.4 m: our CPA <= max_util 75.
         ModeCase{"SectorInside", 112.6, 292.6, 60, 1, 3, Mode::standon_ot, Submode::starboard},
         // 112.4 is forward of our beam, and we lie on its port side: a crossing, we give way.
@@ -243,13 +246,13 @@ TEST(ColregsModeSticky, GiveWayReleasedWhenOpening) {
 
 TEST(ColregsModeSticky, StandOnKeptWhenEntryFailsAndRecordsCourse) {
   ModeClassifier m(kDefaults);
-  m.update(place(315, 45, 80, 2.4, 2, 37));
+  m.update(place(315, 45, 95, 2.4, 2, 37));  // beyond standon_act_range (87.5 m): standing on
   ASSERT_EQ(m.mode(), Mode::standon);
   EXPECT_DOUBLE_EQ(m.standon_heading(), 37);
   EXPECT_DOUBLE_EQ(m.standon_speed(), 2.4);
   // The contact's aspect changes so the entry test fails (cn_os 120 > 112.5), but it has not crossed
   // our bow and we are still closing: stand-on is kept and the recorded course is not overwritten.
-  m.update(place(300, 120, 75, 2.0, 2, 40));
+  m.update(place(300, 120, 92, 2.0, 2, 40));
   EXPECT_EQ(m.mode(), Mode::standon);
   EXPECT_DOUBLE_EQ(m.standon_heading(), 37);
   EXPECT_DOUBLE_EQ(m.standon_speed(), 2.4);
@@ -279,6 +282,56 @@ TEST(ColregsModeSticky, StandOnInExtremisIsKept) {
   EXPECT_EQ(m.submode(), Submode::inextremis);
 }
 
+TEST(ColregsModeSticky, StandOnInExtremisReleasedWhenTheCpaIsClear) {
+  ModeClassifier m(kDefaults);
+  m.update(place(315, 45, 70, 2, 2));
+  ASSERT_EQ(m.submode(), Submode::inextremis);
+  // Turned away east: the contact, still closing slowly on our port quarter, now has a CPA beyond
+  // max_util (75 m): the danger is past, and ownship only keeps clear (cpa), never resumes
+  // standing on into it.
+  const ContactState s = contact_state(Track{{0, 0}, 90, 2}, Track{{-80, 20}, 80, 2.2});
+  ASSERT_GE(s.os_cpa_dist, kDefaults.max_util_cpa_dist);
+  ASSERT_GT(s.rate_of_closure, 0);
+  m.update(s);
+  EXPECT_EQ(m.mode(), Mode::cpa);
+}
+
+TEST(ColregsModeSticky, StandOnMayActFromHalfwayBetweenMaxUtilAndOuter) {
+  // Defaults: max_util 75, outer 100: the stand-on vessel may act from 87.5 m (V19: 75 m).
+  EXPECT_DOUBLE_EQ(kDefaults.standon_act_range(), 87.5);
+  ModeClassifier m(kDefaults);
+  m.update(place(315, 45, 90, 2, 2));
+  ASSERT_EQ(m.mode(), Mode::standon);
+  EXPECT_NE(m.submode(), Submode::inextremis);
+  m.update(place(315, 45, 86, 2, 2));
+  EXPECT_EQ(m.submode(), Submode::inextremis);
+}
+
+TEST(ColregsModeSticky, ReferenceCourseIsOwnshipsAtEngagement) {
+  ModeClassifier m(kDefaults);
+  EXPECT_FALSE(m.has_ref());
+  m.update(place(60, 300, 150, 2, 2, 30));  // out of range: none
+  EXPECT_FALSE(m.has_ref());
+  m.update(place(60, 300, 90, 2.5, 2, 30));
+  ASSERT_EQ(m.mode(), Mode::giveway);
+  EXPECT_DOUBLE_EQ(m.ref_heading(), 30);
+  EXPECT_DOUBLE_EQ(m.ref_speed(), 2.5);
+  m.update(place(20, 300, 80, 2, 2, 70));  // ownship has turned to 70: the reference stays 30
+  EXPECT_DOUBLE_EQ(m.ref_heading(), 30);
+}
+
+TEST(ColregsModeSticky, OvertakingKeptWhenOwnshipFallsBackAbaft) {
+  ModeClassifier m(kDefaults);
+  m.update(place(0, 180, 80, 3, 1));
+  ASSERT_EQ(m.mode(), Mode::overtaking);
+  // Ownship slowed below the contact's speed: the range opens, but ownship is still astern of
+  // the contact's beam and still the overtaking vessel (Rule 13(d)).
+  const ContactState s = place(0, 180, 82, 0.5, 1);
+  ASSERT_LT(s.rate_of_closure, 0);
+  m.update(s);
+  EXPECT_EQ(m.mode(), Mode::overtaking);
+}
+
 TEST(ColregsModeSticky, OvertakingReleasedToCpaWhenDrawnAhead) {
   ModeClassifier m(kDefaults);
   m.update(place(0, 180, 80, 3, 1));
@@ -303,7 +356,7 @@ TEST(ColregsModeSticky, OvertakingDrawnAheadWhileClosingIsCpa) {
 
 TEST(ColregsModeSticky, OvertakingSideHasAThrashBuffer) {
   ModeClassifier m(kDefaults);
-  m.update(place(10, 190, 80, 3, 1));
+  m.update(place(15, 195, 80, 3, 1));
   ASSERT_EQ(m.submode(), Submode::port);  // contact to starboard: pass its port side
   m.update(place(357, 177, 75, 3, 1));    // just to port, inside the 5 deg buffer
   EXPECT_EQ(m.submode(), Submode::port);

@@ -19,7 +19,18 @@ const cpa::CourseTable kCourses(kDomain.course);
 const ColregsParams kDefaults{};  // outer 100, inner 90, min_util 10, max_util 75
 
 // The helm's choice when this is the only objective.
-ivp::Decision argmax(const ivp::Grid& g) { return ivp::solve(kDomain, {ivp::Objective{"avd", 100, g}}); }
+ivp::Decision argmax(const ivp::Grid& g) { return ivp::solve(kDomain, {ivp::Objective{"avd", 100, g, {}}}); }
+ivp::Decision argmax(const ModeObjective& of) {
+  return ivp::solve(kDomain, {ivp::Objective{"avd", 100, of.values, of.constraints}});
+}
+
+// True when every constraint of `tier` allows grid point (course index, speed index).
+bool allows(const ModeObjective& of, ivp::Tier tier, int ci, int si) {
+  for (const auto& c : of.constraints) {
+    if (c.tier == tier && !c.allowed(ci, si)) return false;
+  }
+  return true;
+}
 
 // Classifies one iteration and builds the objective.
 struct Built {
@@ -114,7 +125,7 @@ TEST(ColregsObjective, HeadOnArgmaxTurnsToStarboard) {
   ASSERT_EQ(b.of.values.rows(), kDomain.course.n);
   EXPECT_NEAR(b.of.values.maxCoeff(), 100, 1e-9);
   EXPECT_NEAR(b.of.values.minCoeff(), 0, 1e-9);
-  const ivp::Decision best = argmax(b.of.values);
+  const ivp::Decision best = argmax(b.of);
   EXPECT_GT(geom::angle180(best.course - os.heading), 0) << "course " << best.course;
   EXPECT_LT(geom::angle180(best.course - os.heading), 180) << "course " << best.course;
   // The chosen candidate clears min_util and passes the contact port to port.
@@ -124,7 +135,9 @@ TEST(ColregsObjective, HeadOnArgmaxTurnsToStarboard) {
   // A port turn that would clear it by a wide CPA is still ruled out: 300 at 5 m/s passes its
   // starboard side (starboard to starboard).
   ASSERT_TRUE(e.beam_passing(300, 5).starboard());
-  EXPECT_EQ(b.of.values(300, 25), 0);
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 300, 25));
+  // A port turn of 3 deg is within port_turn_tolerance; 10 deg to port is not.
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 350, 10));
   // Among equally clear starboard turns the bearing-rate term prefers the sharper, faster ones.
   EXPECT_GT(b.of.values(60, 25), b.of.values(20, 10));
 }
@@ -145,8 +158,8 @@ TEST(ColregsObjective, GiveWayPassesAstern) {
   // Every opening candidate keeps CPA = the current range, so alone the function is flat on top;
   // with the waypoint's wish to keep going north (pwt 20 against 100), the helm's choice is the
   // safe candidate nearest that wish.
-  const ivp::Decision best =
-      ivp::solve(kDomain, {ivp::Objective{"avd", 100, b.of.values}, ivp::Objective{"wpt", 20, keep_going(0, 3)}});
+  const ivp::Decision best = ivp::solve(kDomain, {ivp::Objective{"avd", 100, b.of.values, b.of.constraints},
+                                                  ivp::Objective{"wpt", 20, keep_going(0, 3), {}}});
   const cpa::CpaEngine e(os.pos, b.s.cn);
   const cpa::LineCrossing x = e.line_crossing(best.course, best.speed);
   EXPECT_FALSE(x.bow()) << "course " << best.course << " speed " << best.speed;
@@ -156,20 +169,27 @@ TEST(ColregsObjective, GiveWayPassesAstern) {
   EXPECT_GE(e.cpa_distance(best.course, best.speed, kCpaHorizon), kDefaults.min_util_cpa_dist);
   // The alteration is to starboard (Rule 16: early and substantial; here 125 deg at 3 m/s).
   EXPECT_GT(geom::angle180(best.course - os.heading), 0);
-  // Holding course (it crosses ahead at speed, or collides) and port turns that cross ahead are 0.
-  EXPECT_EQ(b.of.values(0, 15), 0);
-  EXPECT_EQ(b.of.values(330, 25), 0);
+  // Holding course at 3 m/s crosses ahead (ruled out); every alteration to port is ruled out.
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 0, 15));
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 330, 25));
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 330, 2));
 }
 
-TEST(ColregsObjective, GiveWayBowSubmodeRequiresStarboardTurnsToCrossAhead) {
+TEST(ColregsObjective, GiveWayRuleNeverAllowsAnAlterationToPort) {
+  // Measured from the encounter's reference course (here 20 deg), not the current heading.
   const Track os{{0, 0}, 0, 3};
   const ContactState s = contact_state(os, Track{{60, 60}, 270, 3});
-  const ivp::Grid g = giveway_objective(kDomain, kCourses, s, Submode::bow, 10, 75, kCpaHorizon);
   const cpa::CpaEngine e(os.pos, s.cn);
-  for (int c : {10, 45, 90, 170}) {
-    for (int v : {5, 15, 25}) {
-      if (!e.line_crossing(c, kDomain.speed.value(v)).bow()) {
-        EXPECT_EQ(g(c, v), 0) << c << " " << v;
+  for (Submode sub : {Submode::stern, Submode::bow}) {
+    const ivp::Mask m = giveway_rule(kDomain, kCourses, s, sub, 20, 5, kCpaHorizon);
+    for (int c : {300, 340, 10, 14}) {
+      for (int v : {0, 5, 15, 25}) EXPECT_FALSE(m(c, v)) << c << " " << v;
+    }
+    for (int c : {15, 25, 90, 170}) {
+      for (int v : {0, 5, 15, 25}) {
+        const cpa::LineCrossing x = e.line_crossing(c, kDomain.speed.value(v));
+        const bool ahead = x.bow() && x.time <= kCpaHorizon;
+        EXPECT_EQ(m(c, v), sub == Submode::bow || !ahead) << c << " " << v;
       }
     }
   }
@@ -179,14 +199,14 @@ TEST(ColregsObjective, StandOnHoldsCourseAndSpeed) {
   // Contact on our port bow crossing; we hold 37 deg at 2.4 m/s (speed index 12).
   ModeClassifier modes(kDefaults);
   const Track os{{0, 0}, 37, 2.4};
-  const Track cn{80 * geom::heading_vector(37 + 315), geom::angle360(37 + 315 + 180 - 45), 2};
+  const Track cn{95 * geom::heading_vector(37 + 315), geom::angle360(37 + 315 + 180 - 45), 2};
   const ContactState s = contact_state(os, cn);
   modes.update(s);
   ASSERT_EQ(modes.mode(), Mode::standon);
   ASSERT_NE(modes.submode(), Submode::inextremis);
   const ModeObjective of = mode_objective(kDomain, kCourses, kDefaults, modes, s);
   ASSERT_EQ(of.status, ObjectiveStatus::ok);
-  const ivp::Decision best = argmax(of.values);
+  const ivp::Decision best = argmax(of);
   EXPECT_EQ(best.course_index, 37);
   EXPECT_EQ(best.speed_index, 12);
 }
@@ -246,19 +266,26 @@ TEST(ColregsObjective, CpaModeGoldenCells) {
   EXPECT_NEAR(g(10, 0), 25 + 75 * (60 - 10) / 65.0, 1e-9);  // stopped: the current range
 }
 
-TEST(ColregsObjective, OvertakingZeroesTheWrongSide) {
-  // Overtaking a slow contact dead ahead (submode port: pass its port side = our port here).
+TEST(ColregsObjective, OvertakingRulesOutTheWrongSideAndFollowing) {
+  // Overtaking a slow contact dead ahead: from dead astern the pass is on its starboard side.
   const Track os{{0, 0}, 0, 3};
   const Built b = build(os, Track{{0, 60}, 0, 1});
   ASSERT_EQ(b.modes.mode(), Mode::overtaking);
-  ASSERT_EQ(b.modes.submode(), Submode::port);
+  ASSERT_EQ(b.modes.submode(), Submode::starboard);
   ASSERT_EQ(b.of.status, ObjectiveStatus::ok);
   const cpa::CpaEngine e(os.pos, b.s.cn);
-  ASSERT_TRUE(e.beam_passing(20, 5).starboard());
-  EXPECT_EQ(b.of.values(20, 25), 0);
   ASSERT_TRUE(e.beam_passing(340, 5).port());
-  EXPECT_GT(b.of.values(340, 25), 0);
-  EXPECT_LT(geom::angle180(argmax(b.of.values).course), 0);  // the chosen pass is to port
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 340, 25));
+  ASSERT_TRUE(e.beam_passing(20, 5).starboard());
+  EXPECT_TRUE(allows(b.of, ivp::Tier::rule, 20, 25));
+  // Following at the contact's speed never passes it: ruled out. Stopping is allowed.
+  EXPECT_FALSE(allows(b.of, ivp::Tier::rule, 0, 5));
+  EXPECT_TRUE(allows(b.of, ivp::Tier::rule, 0, 0));
+  // With the waypoint's wish to keep going (stopping would also be safe), the pass is to starboard.
+  const ivp::Decision best = ivp::solve(kDomain, {ivp::Objective{"avd", 100, b.of.values, b.of.constraints},
+                                                  ivp::Objective{"wpt", 20, keep_going(0, 3)}});
+  EXPECT_GT(geom::angle180(best.course), 0) << best.course << " at " << best.speed;
+  EXPECT_GT(best.speed, 1);
 }
 
 TEST(ColregsObjective, NoSafeOptionIsAnError) {
@@ -283,13 +310,16 @@ TEST(ColregsObjective, RuleShapeRelaxedToCpaWhenItLeavesNothing) {
   ModeClassifier modes(kDefaults);
   modes.set(Mode::headon);
   const ContactState s = contact_state(Track{{0, 0}, 0, 2}, Track{{-30, 0}, 0, 2.13});
-  const ivp::Grid shaped = headon_objective(kDomain, kCourses, s, 10, 75, kDefaults.time_on_leg);
-  ASSERT_EQ(shaped.maxCoeff(), 0);
+  const ivp::Mask rule = headon_rule(kDomain, kCourses, s, 0, 5, kDefaults.time_on_leg);
+  ASSERT_FALSE(rule.any());
   const ModeObjective of = mode_objective(kDomain, kCourses, kDefaults, modes, s);
   EXPECT_EQ(of.status, ObjectiveStatus::relaxed_to_cpa);
   EXPECT_NEAR(of.values.maxCoeff(), 100, 1e-9);
-  const ivp::Decision best = argmax(of.values);
+  // The solver drops the rule (and the ample margin) and keeps the safety constraint.
+  const ivp::Decision best = argmax(of);
   EXPECT_GE(cpa::CpaEngine(s.os.pos, s.cn).cpa_distance(best.course, best.speed, kCpaHorizon), 10);
+  ASSERT_EQ(best.relaxed.size(), 2u);
+  EXPECT_NE(best.relaxed[1].find("head-on"), std::string::npos) << best.relaxed[1];
 }
 
 TEST(ColregsObjective, ModeNoneGivesNoObjective) {

@@ -92,6 +92,7 @@ void AvdColregsBehavior::status(std::vector<std::string>& lines) const {
   os << name() << " [avd_colregs] contact=" << contact_ << " mode=" << colregs::to_string(last_.mode);
   if (last_.submode != colregs::Submode::none) os << ":" << colregs::to_string(last_.submode);
   os << " range=" << last_.range << " relevance=" << last_.relevance << " pwt=" << last_.pwt;
+  if (avd_.classifier().has_ref()) os << " ref=" << avd_.classifier().ref_heading();
   if (!why_.empty()) os << "  " << why_;
   lines.push_back(os.str());
 }

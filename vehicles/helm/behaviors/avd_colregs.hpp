@@ -44,6 +44,13 @@ void visit(V& v, AvdColregsConfig& c) {
     Limits::at_least(-1));
   v("turn_radius", p.turn_radius, "ownship's hard-turn radius for the give-way turn gap, metres", Limits::at_least(0));
   v("time_on_leg", p.time_on_leg, "CPA horizon of the head-on and overtaking objectives, seconds", Limits::above(0));
+  v("inextremis_range", p.inextremis_range,
+    "the stand-on vessel may act within this range of a contact still on a collision course, metres "
+    "(-1: halfway between max_util_cpa_dist and pwt_outer_dist)",
+    Limits::at_least(-1));
+  v("port_turn_tolerance", p.port_turn_tolerance,
+    "degrees to port of the encounter's reference course that do not count as a port alteration",
+    Limits::between(0, 45));
   v("alert_range", c.alert_range, "spawn when a contact comes this close, metres (-1: pwt_outer_dist)",
     Limits::at_least(-1));
   v("cpa_range", c.cpa_range, "... or this close with a CPA inside alert_range, metres (-1: completed_dist)",
@@ -60,6 +67,7 @@ class AvdColregsBehavior : public Behavior {
   std::optional<ivp::Function> run(const HelmContext& ctx) override;
   bool just_completed() override;
   double priority() const override { return last_.pwt; }
+  std::vector<ivp::Constraint> take_constraints() override { return std::move(last_.constraints); }
   void status(std::vector<std::string>& lines) const override;
 
   const std::string& contact() const { return contact_; }

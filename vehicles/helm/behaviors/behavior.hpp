@@ -80,6 +80,9 @@ class Behavior {
   /// Priority weight of this iteration's objective: pwt, or less for a behavior whose relevance
   /// varies (AvdColregs: relevance x pwt).
   virtual double priority() const { return common_.pwt; }
+  /// Hard limits that go with this iteration's objective (the helm's solver honours them across
+  /// behaviors, ivp::Constraint); moved out, so call once after run().
+  virtual std::vector<ivp::Constraint> take_constraints() { return {}; }
   /// Shapes to show; the helm publishes those that changed.
   virtual std::vector<Visual> visuals() const { return {}; }
   virtual int waypoints_reached() const { return 0; }

@@ -1,0 +1,46 @@
+# COLREGS suite: two from starboard + one from port, targets hold course and speed.
+# Generated from tests/scenarios/support/colregs_suite.cpp (see missions/colregs/README.md).
+#   forehand run missions/colregs/stbd45_stbd90_port45_hold.yaml
+name: colregs_stbd45_stbd90_port45_hold
+duration: 420
+shoreside:
+  comms: {comms_range: 1000, critical_range: 30, stale_time: 5}
+  collisions: {encounter_range: 70, near_miss_range: 15, collision_range: 5}
+vessels:
+  - name: own
+    port: 7801
+    group: own
+    start: {x: 0, y: -200, heading: 0, speed: 2}
+    helm:
+      start_deployed: true
+      startup_delay: 0
+      behaviors:
+        - {type: waypoint, name: transit, mode: SURVEYING, points: [[0, 300]], speed: 2, capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}
+        - {type: avd_colregs, name: avdcol_, mode: SURVEYING, pwt: 300, completed_dist: 70, max_util_cpa_dist: 30, min_util_cpa_dist: 10, pwt_inner_dist: 20, pwt_outer_dist: 60}
+  - name: tgt1
+    port: 7802
+    group: tgt1
+    start: {x: 141.421, y: 141.421, heading: 225, speed: 2}
+    helm:
+      start_deployed: true
+      startup_delay: 0
+      behaviors:
+        - {type: waypoint, name: transit, mode: SURVEYING, points: [[-424.264, -424.264]], speed: 2, capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}
+  - name: tgt2
+    port: 7803
+    group: tgt2
+    start: {x: 225, y: 25, heading: 270, speed: 2}
+    helm:
+      start_deployed: true
+      startup_delay: 0
+      behaviors:
+        - {type: waypoint, name: transit, mode: SURVEYING, points: [[-600, 25]], speed: 2, capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}
+  - name: tgt3
+    port: 7804
+    group: tgt3
+    start: {x: -130.815, y: 115.815, heading: 135, speed: 2}
+    helm:
+      start_deployed: true
+      startup_delay: 0
+      behaviors:
+        - {type: waypoint, name: transit, mode: SURVEYING, points: [[424.264, -439.264]], speed: 2, capture_radius: 10, slip_radius: 20, lead: 8, capture_line: true}
