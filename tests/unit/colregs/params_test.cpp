@@ -24,7 +24,19 @@ TEST(ColregsParams, DefaultsAreMoos) {
   EXPECT_EQ(p.time_on_leg, 120);
   EXPECT_EQ(p.headon_abs_relbng_thresh, 12);
   EXPECT_EQ(p.overtaking_bng_range, 67.5);
+  // Forehand's own: the port-turn tolerance, and the stand-on vessel may act from halfway between
+  // max_util_cpa_dist and pwt_outer_dist.
+  EXPECT_EQ(p.port_turn_tolerance, 5);
+  EXPECT_EQ(p.inextremis_range, -1);
+  EXPECT_DOUBLE_EQ(p.standon_act_range(), 87.5);
   EXPECT_NO_THROW(p.validate());
+}
+
+TEST(ColregsParams, InextremisRangeGivenIsUsed) {
+  ColregsParams p;
+  p.inextremis_range = 40;
+  EXPECT_NO_THROW(p.validate());
+  EXPECT_DOUBLE_EQ(p.standon_act_range(), 40);
 }
 
 TEST(ColregsParams, ThesisBatchesAreValid) {
@@ -69,6 +81,14 @@ INSTANTIATE_TEST_SUITE_P(
     Bad, ColregsParamsRejects,
     ::testing::Values(
         BadCase{"NegativePwt", [](ColregsParams& p) { p.pwt = -1; }, "pwt", ">= 0"},
+        BadCase{"PortTurnToleranceNegative", [](ColregsParams& p) { p.port_turn_tolerance = -1; }, "port_turn_tolerance",
+                "[0, 45]"},
+        BadCase{"PortTurnToleranceHuge", [](ColregsParams& p) { p.port_turn_tolerance = 50; }, "port_turn_tolerance",
+                "[0, 45]"},
+        BadCase{"PortTurnToleranceNan", [](ColregsParams& p) { p.port_turn_tolerance = std::nan(""); },
+                "port_turn_tolerance", "finite"},
+        BadCase{"InextremisRangeInsideMinUtil", [](ColregsParams& p) { p.inextremis_range = 5; }, "inextremis_range",
+                ">= min_util_cpa_dist"},
         BadCase{"NanPwt", [](ColregsParams& p) { p.pwt = std::nan(""); }, "pwt", "finite"},
         BadCase{"InnerBeyondOuter", [](ColregsParams& p) { p.pwt_inner_dist = 101; }, "pwt_outer_dist",
                 ">= pwt_inner_dist"},

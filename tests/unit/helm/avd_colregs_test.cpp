@@ -14,6 +14,9 @@
 
 #include "app/bus.hpp"
 #include "clock/clock.hpp"
+#include "colregs/contact_state.hpp"
+#include "cpa/cpa.hpp"
+#include "geom/angles.hpp"
 #include "mission/config_error.hpp"
 #include "mission/mission.hpp"
 #include "vehicles/helm/helm_app.hpp"
@@ -153,6 +156,52 @@ TEST(HelmAvdColregs, NoSafeOptionStopsTheVessel) {
   h.step();
   EXPECT_TRUE(h.desired.allstop);
   EXPECT_EQ(h.state.allstop.rfind("BehaviorError: avdcol_abe: no safe option", 0), 0u) << h.state.allstop;
+}
+
+TEST(HelmAvdColregs, TwoObligationsGiveOneStarboardManoeuvreThatKeepsClearOfBoth) {
+  // abe head-on and ben crossing from starboard: each instance's constraints (no port alteration,
+  // CPA >= min_util) hold together in the solver, so the decision is one alteration to starboard
+  // that is safe from both, not a weighted compromise between two pulls.
+  Harness h;
+  for (int i = 0; i < 8; ++i) {
+    h.nav(0, 0, 0, 2);
+    h.contact("abe", "contacts", 0, 55, 180, 2);
+    h.contact("ben", "contacts", 45, 35, 270, 2);
+    h.step();
+  }
+  ASSERT_TRUE(h.has("avdcol_abe"));
+  ASSERT_TRUE(h.has("avdcol_ben"));
+  ASSERT_FALSE(h.desired.allstop) << h.state.allstop;
+  const double turn = geom::angle180(h.desired.heading);
+  EXPECT_GT(turn, 5) << "desired heading " << h.desired.heading;
+  for (const cpa::Track& cn : {cpa::Track{{0, 55}, 180, 2}, cpa::Track{{45, 35}, 270, 2}}) {
+    const cpa::CpaEngine e({0, 0}, cn);
+    EXPECT_GE(e.cpa_distance(h.desired.heading, h.desired.speed, colregs::kCpaHorizon), 10)
+        << "desired " << h.desired.heading << " at " << h.desired.speed;
+  }
+}
+
+TEST(HelmAvdColregs, AppcastListsTheConstraintsADecisionHadToDrop) {
+  // A head-on contact 25 m ahead: no option passes it at max_util_cpa_dist (30 m, the ample
+  // margin) any more, but turning away keeps min_util (10 m). The solver drops the ample margin
+  // only, and the appcast says so.
+  Harness h;
+  for (int i = 0; i < 2; ++i) {
+    h.nav(0, 0, 0, 2);
+    h.contact("abe", "contacts", 0, 25, 180, 2);
+    h.step();
+  }
+  ASSERT_TRUE(h.has("avdcol_abe"));
+  ASSERT_FALSE(h.desired.allstop) << h.state.allstop;
+  app::Report r;
+  h.helm->report(r);
+  std::vector<std::string> relaxed;
+  for (const auto& line : r.lines) {
+    if (line.rfind("relaxed: ", 0) == 0) relaxed.push_back(line);
+  }
+  ASSERT_EQ(relaxed.size(), 1u);
+  EXPECT_EQ(relaxed[0], "relaxed: avdcol_abe: CPA >= 30.0 m");
+  EXPECT_GE(cpa::CpaEngine({0, 0}, cpa::Track{{0, 25}, 180, 2}).cpa_distance(h.desired.heading, h.desired.speed, 120), 10);
 }
 
 TEST(HelmAvdColregs, TemplateParametersAreValidated) {
