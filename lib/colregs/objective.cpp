@@ -71,11 +71,20 @@ double relevance(double range, const ColregsParams& p) {
 
 bool is_complete(double range, const ColregsParams& p) { return range >= 1.1 * p.completed_dist; }
 
+namespace {
+
+// The CPA within `horizon` at every grid point, graded from `base` (25: AOF_CPA, 15: AOF_R13).
+ivp::Grid graded_cpa(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s, double min_u,
+                     double max_u, double horizon, double base) {
+  check_table(d, courses);
+  return graded(cpa::CpaEngine(s.os.pos, s.cn).cpa_grid(courses, d.speed, horizon), min_u, max_u, base);
+}
+
+}  // namespace
+
 ivp::Grid cpa_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
                         double min_u, double max_u, double horizon) {
-  check_table(d, courses);
-  const cpa::CpaEngine engine(s.os.pos, s.cn);
-  return graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 25);
+  return graded_cpa(d, courses, s, min_u, max_u, horizon, 25);
 }
 
 namespace {
@@ -108,9 +117,7 @@ ivp::Grid headon_objective(const ivp::Domain& d, const cpa::CourseTable& courses
 
 ivp::Grid overtaking_objective(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s,
                                double min_u, double max_u, double horizon) {
-  check_table(d, courses);
-  const cpa::CpaEngine engine(s.os.pos, s.cn);
-  return graded(engine.cpa_grid(courses, d.speed, horizon), min_u, max_u, 15);
+  return graded_cpa(d, courses, s, min_u, max_u, horizon, 15);
 }
 
 namespace {
