@@ -1,0 +1,360 @@
+#include "colregs/evaluation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "geom/angles.hpp"
+
+namespace forehand::colregs {
+namespace {
+
+// A leg holds heading and speed until `until` (mission s).
+struct Leg {
+  double until, heading, speed;
+};
+
+// A track sampled every dt s from t0 to the last leg's end. The sample at t carries the heading and
+// speed of the leg holding t (a leg ends just before its `until`); the position moves on the
+// previous sample's velocity, so a turn at t shows first in the heading of the sample at t.
+std::vector<TrackPoint> sail(double x, double y, const std::vector<Leg>& legs, double dt = 1, double t0 = 0) {
+  std::vector<TrackPoint> out;
+  const auto leg_at = [&](double t) {
+    for (const auto& l : legs)
+      if (t < l.until - 1e-9) return l;
+    return legs.back();
+  };
+  for (double t = t0; t <= legs.back().until + 1e-9; t += dt) {
+    if (!out.empty()) {
+      const auto& p = out.back();
+      const geom::Vec2 v = geom::velocity(p.heading, p.speed);
+      x += v.x() * dt;
+      y += v.y() * dt;
+    }
+    const Leg l = leg_at(t);
+    out.push_back({t, x, y, l.heading, l.speed});
+  }
+  return out;
+}
+
+const Encounter& only(const EvalReport& r, const std::string& ownship) {
+  const Encounter* found = nullptr;
+  for (const auto& e : r.encounters) {
+    if (e.ownship != ownship) continue;
+    EXPECT_EQ(found, nullptr) << "more than one encounter of " << ownship;
+    found = &e;
+  }
+  if (!found) throw std::runtime_error("no encounter of " + ownship);
+  return *found;
+}
+
+EvalParams own_only(EvalParams p = {}) {
+  p.encounter_ownships = {"os"};
+  return p;
+}
+
+// Contact on the starboard bow crossing east to west on a collision course: both at (0, 100) at t 50.
+// The alert (range sqrt(2) (100 - 2t) <= 60) is at t 29.
+Tracks crossing(const std::vector<Leg>& own_legs) {
+  return {{"os", sail(0, 0, own_legs)}, {"cn", sail(100, 100, {{100, 270, 2}})}};
+}
+
+TEST(ColregsEvalSituation, HeadOnStarboardTurn) {
+  // Reciprocal courses on one line; ownship turns 45 to starboard at t 40, at range 40 m.
+  const Tracks t{{"os", sail(0, 0, {{40, 0, 2}, {80, 45, 2}})}, {"cn", sail(0, 200, {{80, 180, 2}})}};
+  const auto r = evaluate(t, own_only());
+  const Encounter& e = only(r, "os");
+  EXPECT_EQ(e.situation, Situation::headon);
+  EXPECT_EQ(e.role, Role::giveway);
+  EXPECT_DOUBLE_EQ(e.t_alert, 35);  // range 200 - 4t <= 60
+  EXPECT_DOUBLE_EQ(e.range_alert, 60);
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->t, 40);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->range, 40);
+  EXPECT_EQ(e.manoeuvre->side, Side::starboard);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->course_change, 45);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->speed_change, 0);
+  EXPECT_TRUE(e.manoeuvre->apparent);
+  EXPECT_EQ(e.starboard_first, true);
+  EXPECT_FALSE(e.port_turn_for_starboard_contact);
+  EXPECT_EQ(e.pass, Pass::none);  // passes starboard to starboard of its track line, never crossing it
+  EXPECT_FALSE(e.stand_on_kept.has_value());
+  // Prompt (5 s after the alert), starboard, apparent: every rule score 1.
+  EXPECT_EQ(e.scores.delay, 1.0);
+  EXPECT_EQ(e.scores.starboard, 1.0);
+  EXPECT_EQ(e.scores.apparent, 1.0);
+  EXPECT_FALSE(e.scores.stand_on.has_value());
+  EXPECT_DOUBLE_EQ(e.scores.protocol, 1);
+}
+
+TEST(ColregsEvalSituation, CrossingGiveWayPortTurnPassesAhead) {
+  const auto r = evaluate(crossing({{32, 0, 2}, {100, 300, 2}}), own_only());
+  const Encounter& e = only(r, "os");
+  EXPECT_EQ(e.situation, Situation::crossing_giveway);
+  EXPECT_EQ(e.role, Role::giveway);
+  EXPECT_DOUBLE_EQ(e.t_alert, 29);
+  EXPECT_NEAR(e.os_cn_rel_bng, 45, 1e-9);
+  EXPECT_NEAR(e.cn_os_rel_bng, 315, 1e-9);
+  EXPECT_NEAR(e.predicted_cpa, 0, 1e-5);  // sqrt of a rounding-sized square
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_EQ(e.manoeuvre->side, Side::port);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->course_change, -60);
+  EXPECT_EQ(e.starboard_first, false);
+  EXPECT_TRUE(e.port_turn_for_starboard_contact);
+  EXPECT_EQ(e.scores.starboard, 0.0);
+  EXPECT_DOUBLE_EQ(e.scores.protocol, 0);
+  // Turned to 300 at (0, 64) with the contact at (36, 100): it reaches y 100 at t 68, x -62.4, while
+  // the contact, heading west, is at x -36 behind it.
+  EXPECT_EQ(e.pass, Pass::ahead);
+}
+
+TEST(ColregsEvalSituation, CrossingGiveWayStarboardTurnPassesAstern) {
+  const auto r = evaluate(crossing({{32, 0, 2}, {100, 60, 2}}), own_only());
+  const Encounter& e = only(r, "os");
+  EXPECT_EQ(e.situation, Situation::crossing_giveway);
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->t, 32);
+  EXPECT_NEAR(e.manoeuvre->range, std::sqrt(2.0) * 36, 1e-9);
+  EXPECT_EQ(e.manoeuvre->side, Side::starboard);
+  EXPECT_EQ(e.starboard_first, true);
+  // At (0, 64) on 60: it reaches y 100 at t 68, x 62.4, east of the contact (x -36) heading west.
+  EXPECT_EQ(e.pass, Pass::astern);
+}
+
+TEST(ColregsEvalSituation, CrossingStandOnHeldAndBroken) {
+  // Mirror of the crossing: the contact comes from the west on ownship's port bow.
+  const Tracks held{{"os", sail(0, 0, {{100, 0, 2}})}, {"cn", sail(-100, 100, {{100, 90, 2}})}};
+  const Encounter e = only(evaluate(held, own_only()), "os");
+  EXPECT_EQ(e.situation, Situation::crossing_standon);
+  EXPECT_EQ(e.role, Role::standon);
+  EXPECT_FALSE(e.manoeuvre);
+  EXPECT_EQ(e.stand_on_kept, true);
+  EXPECT_EQ(e.scores.stand_on, 1.0);
+  EXPECT_FALSE(e.scores.delay.has_value());
+  EXPECT_TRUE(e.collision);
+  EXPECT_DOUBLE_EQ(e.scores.safety, 0);
+
+  // Turning at t 32 (range 50.9 m, outside the 30 m in-extremis range) gives up stand-on.
+  const Tracks broke{{"os", sail(0, 0, {{32, 0, 2}, {100, 90, 2}})}, {"cn", sail(-100, 100, {{100, 90, 2}})}};
+  const Encounter b = only(evaluate(broke, own_only()), "os");
+  EXPECT_EQ(b.stand_on_kept, false);
+  EXPECT_EQ(b.scores.stand_on, 0.0);
+  EXPECT_DOUBLE_EQ(b.scores.protocol, 0);
+  EXPECT_FALSE(b.port_turn_for_starboard_contact);
+
+  // The same turn at t 40 (range 28.3 m) is in extremis: allowed (Rule 17(b)).
+  const Tracks late{{"os", sail(0, 0, {{40, 0, 2}, {100, 90, 2}})}, {"cn", sail(-100, 100, {{100, 90, 2}})}};
+  EXPECT_EQ(only(evaluate(late, own_only()), "os").stand_on_kept, true);
+}
+
+TEST(ColregsEvalSituation, OvertakingAndBeingOvertaken) {
+  // "fast" closes on "slow" from astern at 2 m/s: range 80 - 2t, alert at t 10.
+  const Tracks t{{"fast", sail(0, 0, {{60, 0, 3}})}, {"slow", sail(0, 80, {{60, 0, 1}})}};
+  const auto r = evaluate(t, {});
+  ASSERT_EQ(r.encounters.size(), 2u);
+  const Encounter& fast = only(r, "fast");
+  const Encounter& slow = only(r, "slow");
+  EXPECT_EQ(fast.situation, Situation::overtaking);
+  EXPECT_EQ(fast.role, Role::giveway);
+  EXPECT_DOUBLE_EQ(fast.t_alert, 10);
+  EXPECT_FALSE(fast.starboard_first.has_value());  // Rule 13: either side
+  EXPECT_EQ(slow.situation, Situation::overtaken);
+  EXPECT_EQ(slow.role, Role::standon);
+  EXPECT_EQ(slow.stand_on_kept, true);
+  EXPECT_EQ(r.totals.by_situation.at(Situation::overtaking), 1);
+  EXPECT_EQ(r.totals.by_situation.at(Situation::overtaken), 1);
+  EXPECT_EQ(r.totals.by_situation.at(Situation::headon), 0);
+}
+
+TEST(ColregsEvalSituation, SafeWhenTheStraightLineCpaIsLarge) {
+  // Reciprocal courses 50 m apart: inside the 60 m alert range, but a 50 m CPA (> 30).
+  const Tracks t{{"os", sail(0, 0, {{100, 0, 2}})}, {"cn", sail(50, 200, {{100, 180, 2}})}};
+  const Encounter e = only(evaluate(t, own_only()), "os");
+  EXPECT_EQ(e.situation, Situation::safe);
+  EXPECT_EQ(e.role, Role::none);
+  EXPECT_NEAR(e.predicted_cpa, 50, 1e-9);
+  EXPECT_NEAR(e.cpa, 50, 1e-9);
+  EXPECT_DOUBLE_EQ(e.scores.safety, 1);
+  EXPECT_DOUBLE_EQ(e.scores.protocol, 1);
+  EXPECT_DOUBLE_EQ(e.scores.score, 1);
+}
+
+TEST(ColregsEvalSituation, OpeningIsSafe) {
+  // Back to back from 40 m apart: within alert range from the start, never closing.
+  const Tracks t{{"os", sail(0, 0, {{30, 180, 1}})}, {"cn", sail(0, 40, {{30, 0, 1}})}};
+  EXPECT_EQ(only(evaluate(t, own_only()), "os").situation, Situation::safe);
+}
+
+TEST(ColregsEvalManoeuvre, SpeedOnly) {
+  const auto r = evaluate(crossing({{32, 0, 2}, {100, 0, 0.5}}), own_only());
+  const Encounter& e = only(r, "os");
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->t, 32);
+  EXPECT_EQ(e.manoeuvre->side, Side::speed);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->speed_change, -0.75);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->course_change, 0);
+  EXPECT_TRUE(e.manoeuvre->apparent);
+  EXPECT_EQ(e.starboard_first, true);  // slowing is allowed to a give-way vessel
+}
+
+TEST(ColregsEvalManoeuvre, SmallChangesAreNoManoeuvre) {
+  // 4 deg and 0.3 m/s (15 % of 2 m/s): inside the noise band.
+  const auto r = evaluate(crossing({{32, 0, 2}, {100, 4, 2.3}}), own_only());
+  EXPECT_FALSE(only(r, "os").manoeuvre);
+}
+
+TEST(ColregsEvalManoeuvre, NotApparentScoresItsFraction) {
+  const auto r = evaluate(crossing({{32, 0, 2}, {100, 10, 2}}), own_only());
+  const Encounter& e = only(r, "os");
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_FALSE(e.manoeuvre->apparent);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->course_change, 10);
+  ASSERT_TRUE(e.scores.apparent);
+  EXPECT_NEAR(*e.scores.apparent, 10.0 / 30, 1e-12);
+}
+
+TEST(ColregsEvalManoeuvre, SizeIsTheLargestChangeInTheWindow) {
+  // 20 to starboard at t 32, 50 at t 40, back to 0 at t 50: side starboard, size 50.
+  const auto r = evaluate(crossing({{32, 0, 2}, {40, 20, 2}, {50, 50, 2}, {100, 0, 2}}), own_only());
+  const Encounter& e = only(r, "os");
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_EQ(e.manoeuvre->side, Side::starboard);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->course_change, 50);
+  EXPECT_TRUE(e.manoeuvre->apparent);
+}
+
+TEST(ColregsEvalCpa, InterpolatedBetweenSamples) {
+  // Reciprocal courses 20 m apart sampled every 10 s: the closest samples (t 40, 50) are 28.3 m
+  // apart, the true CPA 20 m at t 45.
+  const Tracks t{{"os", sail(0, 0, {{100, 0, 2}}, 10)}, {"cn", sail(20, 180, {{100, 180, 2}}, 10)}};
+  EvalParams p = own_only();
+  p.safe_cpa = 25;
+  const Encounter e = only(evaluate(t, p), "os");
+  EXPECT_NEAR(e.cpa, 20, 1e-9);
+  EXPECT_NEAR(e.t_cpa, 45, 1e-9);
+  EXPECT_NEAR(e.scores.safety, (20.0 - 3) / (25 - 3), 1e-12);
+}
+
+TEST(ColregsEvalCpa, SamplesOfTheTwoTracksAtDifferentTimes) {
+  // The contact sampled at t 3, 13, ...: the joint times (40, 43, 50, ...) still give the minimum.
+  const Tracks t{{"os", sail(0, 0, {{100, 0, 2}}, 10)}, {"cn", sail(20, 174, {{93, 180, 2}}, 10, 3)}};
+  const Encounter e = only(evaluate(t, own_only()), "os");
+  EXPECT_NEAR(e.cpa, 20, 1e-9);
+  EXPECT_NEAR(e.t_cpa, 45, 1e-9);
+}
+
+TEST(ColregsEvalFlags, Thrash) {
+  // 100 deg to starboard at t 32 and back at t 36: a reversal within 10 s.
+  const auto r = evaluate(crossing({{32, 0, 2}, {36, 100, 2}, {100, 0, 2}}), own_only());
+  EXPECT_TRUE(only(r, "os").thrash);
+  // The same swing back only 15 s later is a decision, not thrash.
+  const auto slow = evaluate(crossing({{32, 0, 2}, {47, 100, 2}, {100, 0, 2}}), own_only());
+  EXPECT_FALSE(only(slow, "os").thrash);
+  EXPECT_EQ(r.totals.thrashes, 1);
+}
+
+TEST(ColregsEvalFlags, RoundTurn) {
+  // 30 deg/s to starboard for 12 s at t 32: a full circle.
+  std::vector<Leg> legs{{32, 0, 2}};
+  for (int i = 1; i <= 12; ++i) legs.push_back({32.0 + i, geom::angle360(30.0 * i), 2});
+  legs.push_back({100, 0, 2});
+  const auto r = evaluate(crossing(legs), own_only());
+  EXPECT_TRUE(only(r, "os").round_turn);
+  EXPECT_EQ(r.totals.round_turns, 1);
+  // A 90 deg turn is not.
+  EXPECT_FALSE(only(evaluate(crossing({{32, 0, 2}, {100, 90, 2}}), own_only()), "os").round_turn);
+}
+
+TEST(ColregsEvalScores, LateApparentStarboardTurn) {
+  // Alert at 120 m (t 8); the turn at t 43 is 35 s later: delay 1 - (35 - 10) / (60 - 10) = 0.5.
+  EvalParams p = own_only();
+  p.alert_range = 120;
+  p.in_extremis_range = 10;
+  const auto r = evaluate(crossing({{43, 0, 2}, {100, 90, 2}}), p);
+  const Encounter& e = only(r, "os");
+  EXPECT_DOUBLE_EQ(e.t_alert, 8);
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->t, 43);
+  EXPECT_NEAR(*e.scores.delay, 0.5, 1e-12);
+  EXPECT_EQ(*e.scores.starboard, 1.0);
+  EXPECT_EQ(*e.scores.apparent, 1.0);
+  EXPECT_NEAR(e.scores.protocol, 0.5, 1e-12);
+  EXPECT_NEAR(e.scores.score, e.scores.safety * 0.5, 1e-12);
+  // The turn at t 43 is 14 m short of the contact's track at range 19.8 m: inside 30 m in extremis.
+  p.in_extremis_range = 30;
+  EXPECT_EQ(*only(evaluate(crossing({{43, 0, 2}, {100, 90, 2}}), p), "os").scores.delay, 0.0);
+}
+
+TEST(ColregsEvalScores, GiveWayThatNeverActs) {
+  // Reciprocal-ish: a contact 16.5 m to starboard of the track line; the CPA 16.5 m gives safety
+  // (16.5 - 3) / (30 - 3) = 0.5; no manoeuvre: delay 0, protocol 0.
+  const Tracks t{{"os", sail(0, 0, {{100, 0, 2}})}, {"cn", sail(16.5, 200, {{100, 180, 2}})}};
+  const Encounter e = only(evaluate(t, own_only()), "os");
+  EXPECT_EQ(e.situation, Situation::crossing_giveway);  // 16 deg off the bow: not head-on
+  EXPECT_NEAR(e.cpa, 16.5, 1e-9);
+  EXPECT_NEAR(e.scores.safety, 0.5, 1e-12);
+  EXPECT_EQ(*e.scores.delay, 0.0);
+  EXPECT_FALSE(e.scores.apparent.has_value());
+  EXPECT_DOUBLE_EQ(e.scores.protocol, 0);
+  EXPECT_DOUBLE_EQ(e.scores.score, 0);
+}
+
+TEST(ColregsEvalTotals, CountsRatesAndMeans) {
+  // Two ownships: the give-way turns starboard, the stand-on holds. Each sees the other once.
+  const Tracks t{{"os", sail(0, 0, {{32, 0, 2}, {100, 60, 2}})}, {"cn", sail(100, 100, {{100, 270, 2}})}};
+  const auto r = evaluate(t, {});
+  ASSERT_EQ(r.encounters.size(), 2u);
+  EXPECT_EQ(r.totals.encounters, 2);
+  EXPECT_EQ(r.totals.by_situation.at(Situation::crossing_giveway), 1);
+  EXPECT_EQ(r.totals.by_situation.at(Situation::crossing_standon), 1);
+  EXPECT_EQ(r.totals.starboard_required, 1);
+  EXPECT_EQ(r.totals.starboard_first, 1);
+  EXPECT_EQ(r.totals.starboard_first_rate, 1.0);
+  EXPECT_EQ(r.totals.stand_on_required, 1);
+  EXPECT_EQ(r.totals.stand_on_kept, 1);
+  const double mean = (r.encounters[0].scores.score + r.encounters[1].scores.score) / 2;
+  EXPECT_NEAR(r.totals.mean_score, mean, 1e-12);
+  EXPECT_EQ(tally({}).encounters, 0);
+  EXPECT_FALSE(tally({}).starboard_first_rate.has_value());
+}
+
+TEST(ColregsEvalEpisodes, EachApproachIsItsOwnEncounter) {
+  // The contact passes 50 m abeam going north, then again going south.
+  const Tracks t{{"os", sail(0, 0, {{200, 0, 0.01}})}, {"cn", sail(50, -150, {{100, 0, 3}, {200, 180, 3}})}};
+  const auto r = evaluate(t, own_only());
+  ASSERT_EQ(r.encounters.size(), 2u);
+  EXPECT_LT(r.encounters[0].t_end, r.encounters[1].t_alert);
+}
+
+TEST(ColregsEvalEpisodes, OwnshipFilterAndNoEncounter) {
+  const Tracks far{{"a", sail(0, 0, {{50, 0, 2}})}, {"b", sail(500, 0, {{50, 0, 2}})}};
+  EXPECT_TRUE(evaluate(far, {}).encounters.empty());
+  const Tracks t{{"fast", sail(0, 0, {{60, 0, 3}})}, {"slow", sail(0, 80, {{60, 0, 1}})}};
+  EvalParams p;
+  p.encounter_ownships = {"slow"};
+  const auto r = evaluate(t, p);
+  ASSERT_EQ(r.encounters.size(), 1u);
+  EXPECT_EQ(r.encounters[0].ownship, "slow");
+}
+
+TEST(ColregsEvalInput, RejectsBadTracksAndParams) {
+  Tracks t{{"a", sail(0, 0, {{5, 0, 2}})}};
+  t["a"][2].x = NAN;
+  EXPECT_THROW(evaluate(t, {}), std::invalid_argument);
+  Tracks unsorted{{"a", sail(0, 0, {{5, 0, 2}})}};
+  unsorted["a"][3].t = 1;
+  EXPECT_THROW(evaluate(unsorted, {}), std::invalid_argument);
+  EvalParams p;
+  p.safe_cpa = 2;  // below collision_range 3
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.late_time = p.prompt_time;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_NO_THROW(EvalParams{}.validate());
+  EXPECT_TRUE(evaluate({}, {}).encounters.empty());
+}
+
+}  // namespace
+}  // namespace forehand::colregs
