@@ -151,7 +151,10 @@ Pass find_pass(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>
   return Pass::none;
 }
 
-std::optional<Manoeuvre> find_manoeuvre(const Window& w, const EvalParams& p) {
+// The window of the manoeuvre's size: from its start to the CPA (after it ownship resumes its
+// course, which is no part of the avoidance), at most manoeuvre_window; a manoeuvre starting after
+// the CPA gets the whole manoeuvre_window.
+std::optional<Manoeuvre> find_manoeuvre(const Window& w, double t_cpa, const EvalParams& p) {
   const double v0 = w.os.front().speed;
   const double speed_band = std::max(p.speed_change_frac * v0, p.min_speed_change);
   // Relative to the alert speed; from (nearly) rest, relative to min_speed_change instead.
@@ -163,7 +166,8 @@ std::optional<Manoeuvre> find_manoeuvre(const Window& w, const EvalParams& p) {
   m.t = w.os[k].t;
   m.range = w.range[k];
   m.side = Side::speed;
-  for (size_t j = k; j < w.os.size() && w.os[j].t <= m.t + p.manoeuvre_window; ++j) {
+  const double until = t_cpa > m.t ? std::min(t_cpa, m.t + p.manoeuvre_window) : m.t + p.manoeuvre_window;
+  for (size_t j = k; j < w.os.size() && w.os[j].t <= until; ++j) {
     const double dv = (w.os[j].speed - v0) / speed_base;
     if (std::fabs(w.turned[j]) > std::fabs(m.course_change)) m.course_change = w.turned[j];
     if (std::fabs(dv) > std::fabs(m.speed_change)) m.speed_change = dv;
@@ -238,7 +242,7 @@ Encounter evaluate_one(const std::string& own_name, const std::vector<TrackPoint
   e.pass = find_pass(own, contact, e.t_alert, p);
   e.collision = e.cpa <= p.collision_range;
 
-  e.manoeuvre = find_manoeuvre(w, p);
+  e.manoeuvre = find_manoeuvre(w, e.t_cpa, p);
   if (e.manoeuvre && (e.situation == Situation::headon || e.situation == Situation::crossing_giveway)) {
     e.starboard_first = e.manoeuvre->side != Side::port;
   }

@@ -35,8 +35,9 @@
 //   speed by more than max(speed_change_frac x that speed, min_speed_change) (20 %, 0.2 m/s): the
 //   noise band of a vessel that holds course. Its side is the sign of the first heading departure
 //   beyond course_change within the manoeuvre window (+ = starboard), or "speed" when the heading
-//   stays inside it. Its size, over the window [start, start + manoeuvre_window] (60 s) cut at the
-//   encounter's end: the signed heading change of largest magnitude (deg, + starboard, unwrapped so
+//   stays inside it. The window runs from the start to the CPA (after it a vessel resumes its
+//   course, no part of the avoidance), at most manoeuvre_window (60 s), the whole 60 s for a
+//   manoeuvre after the CPA, cut at the encounter's end. Its size over the window: the signed heading change of largest magnitude (deg, + starboard, unwrapped so
 //   a 200 deg turn is 200) and the signed relative speed change of largest magnitude (fraction of
 //   the alert speed). "Readily apparent" (Rule 8(b): "large enough to be readily apparent to
 //   another vessel observing visually or by radar"): |course change| >= apparent_course (30 deg) or

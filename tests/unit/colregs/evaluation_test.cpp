@@ -225,6 +225,16 @@ TEST(ColregsEvalManoeuvre, SizeIsTheLargestChangeInTheWindow) {
   EXPECT_TRUE(e.manoeuvre->apparent);
 }
 
+TEST(ColregsEvalManoeuvre, ResumingAfterTheCpaIsNotPartOfTheSize) {
+  // 60 to starboard at t 32 (CPA 25.5 m at t 43.4), then at t 50 round to 270, -90 from the alert
+  // heading: the size stays +60.
+  const auto r = evaluate(crossing({{32, 0, 2}, {50, 60, 2}, {100, 270, 2}}), own_only());
+  const Encounter& e = only(r, "os");
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_NEAR(e.t_cpa, 32 + 170.35 / 14.93, 0.05);
+  EXPECT_DOUBLE_EQ(e.manoeuvre->course_change, 60);
+}
+
 TEST(ColregsEvalCpa, InterpolatedBetweenSamples) {
   // Reciprocal courses 20 m apart sampled every 10 s: the closest samples (t 40, 50) are 28.3 m
   // apart, the true CPA 20 m at t 45.
