@@ -1,31 +1,21 @@
 #include "tools/encounters/encounter_report.hpp"
 
-#include <cstdio>
 #include <sstream>
+
+#include "tools/text/format.hpp"
 
 namespace forehand::tools::encounters {
 
 namespace {
+
+using text::csv_field;
+using text::fixed;
 
 // 1234567 -> "1,234,567", as alogcd prints its line count.
 std::string grouped(int64_t n) {
   std::string s = std::to_string(n);
   for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<size_t>(i), ",");
   return s;
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-// RFC 4180: quote a field holding a comma, a quote or a line break.
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 nlohmann::json event_json(const EventRow& e) {

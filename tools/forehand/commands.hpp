@@ -10,6 +10,7 @@ void add_launch(CLI::App& app, int& exit_code);
 void add_vessel_commands(CLI::App& app, int& exit_code);
 void add_status(CLI::App& app, int& exit_code);
 void add_encounters(CLI::App& app, int& exit_code);
+void add_colregs(CLI::App& app, int& exit_code);
 void add_replay(CLI::App& app, int& exit_code);
 void add_batch(CLI::App& app, int& exit_code);
 
@@ -17,7 +18,8 @@ void add_batch(CLI::App& app, int& exit_code);
 inline constexpr int kOk = 0;
 inline constexpr int kFailed = 1;
 inline constexpr int kUsage = 2;
-/// `forehand encounters` keeps alogcd's codes (2 = collisions), so its usage errors are 1.
+/// `forehand encounters` and `forehand colregs` keep alogcd's codes (2 = collisions), so their usage
+/// errors are 1.
 inline constexpr int kEncountersUnreadable = 1;
 
 }  // namespace forehand::cli

@@ -1,5 +1,5 @@
 // forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop,
-// status, encounters, replay, batch.
+// status, encounters, colregs, replay, batch.
 #include <iostream>
 
 #include "host/allocator.hpp"
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       "  forehand deploy --vessel all missions/alpha.yaml       # command a launched mission\n"
       "  forehand status missions/fleet/five.yaml --watch       # every vessel and app of a launched mission\n"
       "  forehand encounters runs/alpha1                        # encounter report of a run (like alogcd)\n"
+      "  forehand colregs runs/alpha1                           # COLREGS evaluation of every encounter\n"
       "  forehand replay runs/alpha1 -o alpha1.html             # self-contained HTML replay of a run\n"
       "  forehand batch missions/experiments/batch6.yaml -j 2   # an experiment's runs, with statistics\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   forehand::cli::add_vessel_commands(app, exit_code);
   forehand::cli::add_status(app, exit_code);
   forehand::cli::add_encounters(app, exit_code);
+  forehand::cli::add_colregs(app, exit_code);
   forehand::cli::add_replay(app, exit_code);
   forehand::cli::add_batch(app, exit_code);
   try {
@@ -32,8 +34,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     if (rc == 0) return 0;
-    // encounters' exit 2 means collisions (alogcd), so its usage errors must not look like that.
-    return app.get_subcommand("encounters")->parsed() ? forehand::cli::kEncountersUnreadable : forehand::cli::kUsage;
+    // encounters' and colregs' exit 2 means collisions (alogcd), so their usage errors must not look like that.
+    const bool alogcd_codes = app.get_subcommand("encounters")->parsed() || app.get_subcommand("colregs")->parsed();
+    return alogcd_codes ? forehand::cli::kEncountersUnreadable : forehand::cli::kUsage;
   }
   return exit_code;
 }

@@ -1,0 +1,106 @@
+#include "tools/colregs/colregs_analysis.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "mission/config_error.hpp"
+#include "shoreside/collisions/collisions_app.hpp"
+#include "tools/colregs/colregs_tracks.hpp"
+#include "vehicles/helm/behaviors/factory.hpp"
+
+namespace forehand::tools::colregs {
+
+namespace {
+
+// The vessel's avd_colregs templates, parsed by the helm's own factory so that a key means here
+// exactly what it meant to the helm of the run.
+std::vector<vehicles::AvdColregsConfig> templates_of(const mission::Mission& m, const mission::VesselSpec& v) {
+  const YAML::Node behaviors = v.helm && v.helm.IsMap() ? v.helm["behaviors"] : YAML::Node(YAML::NodeType::Undefined);
+  if (!behaviors.IsDefined() || behaviors.IsNull()) return {};
+  return vehicles::make_behaviors(behaviors, m, v, v.path + ".helm.behaviors").templates;
+}
+
+}  // namespace
+
+OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, std::optional<double> alert_range,
+                             std::vector<std::string>& warnings) {
+  OwnshipParams out{vessel, {}, "defaults"};
+  if (m) {
+    eval::EvalParams p = out.params;
+    std::string from;
+    try {
+      p.collision_range = shoreside::collisions_config(*m).params.collision_range;
+      from = "shoreside collisions";
+      const mission::VesselSpec* v = m->find(vessel);
+      const auto templates = v ? templates_of(*m, *v) : std::vector<vehicles::AvdColregsConfig>{};
+      if (!templates.empty()) {
+        const auto& c = templates.front();
+        p.alert_range = c.alert_range >= 0 ? c.alert_range : c.params.pwt_outer_dist;
+        p.safe_cpa = c.params.max_util_cpa_dist;
+        p.in_extremis_range = c.params.max_util_cpa_dist;
+        from += ", avd_colregs template " + c.common.name;
+      }
+      p.validate();
+      out.params = p;
+      out.from = from;
+    } catch (const mission::ConfigError& e) {  // names the file, line and key itself
+      warnings.push_back(std::string(e.what()) + "; ownship " + vessel + " is evaluated with the defaults");
+    } catch (const std::invalid_argument& e) {
+      warnings.push_back(m->file + ": ownship " + vessel + ": " + e.what() + "; it is evaluated with the defaults");
+    }
+  }
+  if (alert_range) {
+    out.params.alert_range = *alert_range;
+    out.from += ", --alert-range";
+  }
+  return out;
+}
+
+Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
+  Analysis a;
+  std::vector<eval::Encounter> all;
+  bool ownship_seen = o.ownship.empty();
+  for (const auto& input : inputs) {
+    RunTracks tracks = read_run_tracks(input);
+    a.warnings.insert(a.warnings.end(), tracks.warnings.begin(), tracks.warnings.end());
+    if (!tracks.error.empty()) {
+      a.errors.push_back(tracks.error);
+      continue;
+    }
+    RunResult r;
+    r.run = input;
+    r.source = tracks.source;
+    const mission::Mission* m = tracks.mission ? &*tracks.mission : nullptr;
+    // One evaluation per ownship: each may have its own alert range and CPA thresholds.
+    for (const auto& [name, track] : tracks.tracks) {
+      if (!o.ownship.empty() && name != o.ownship) continue;
+      ownship_seen = true;
+      OwnshipParams op = ownship_params(m, name, o.alert_range, a.warnings);
+      op.params.encounter_ownships = {name};
+      try {
+        const auto report = eval::evaluate(tracks.tracks, op.params);
+        r.encounters.insert(r.encounters.end(), report.encounters.begin(), report.encounters.end());
+      } catch (const std::invalid_argument& e) {  // bad --alert-range; tracks are clean by construction
+        a.errors.push_back(input + ": " + name + ": " + e.what());
+      }
+      r.ownships.push_back(std::move(op));
+    }
+    std::stable_sort(r.encounters.begin(), r.encounters.end(), [](const eval::Encounter& x, const eval::Encounter& y) {
+      return x.t_alert < y.t_alert;
+    });
+    all.insert(all.end(), r.encounters.begin(), r.encounters.end());
+    a.runs.push_back(std::move(r));
+  }
+  if (!ownship_seen) a.warnings.push_back("--ownship " + o.ownship + ": no such vessel in any run");
+  a.totals = eval::tally(all);
+  return a;
+}
+
+int exit_code(const Analysis& a) {
+  if (!a.errors.empty()) return 1;
+  if (a.totals.collisions > 0) return 2;
+  if (a.totals.encounters == 0) return 3;
+  return 0;
+}
+
+}  // namespace forehand::tools::colregs

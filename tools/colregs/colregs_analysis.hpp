@@ -1,0 +1,60 @@
+#pragma once
+// `forehand colregs` without the command line: the evaluation parameters of each ownship of a run
+// (from its mission's avd_colregs template), the evaluation of every run, and its exit code.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "colregs/evaluation.hpp"
+#include "mission/mission.hpp"
+
+namespace forehand::tools::colregs {
+
+namespace eval = forehand::colregs;
+
+struct Options {
+  std::string ownship;                // empty: every vessel is an ownship
+  std::optional<double> alert_range;  // set: overrides every mission value, m (> 0)
+};
+
+/// Where an ownship's parameters came from, for the report's header.
+struct OwnshipParams {
+  std::string vessel;
+  eval::EvalParams params;
+  std::string from;  // e.g. "avd_colregs template avdcol_" or "defaults"
+};
+
+/// One run directory read and evaluated.
+struct RunResult {
+  std::string run;                                // the directory as given
+  std::map<std::string, std::string> source;      // per vessel: "NAV" or "NODE_REPORT"
+  std::vector<OwnshipParams> ownships;            // the vessels evaluated as ownship, in name order
+  std::vector<eval::Encounter> encounters;        // sorted by (t_alert, ownship, contact)
+};
+
+/// Everything found in the inputs, in the order given.
+struct Analysis {
+  std::vector<RunResult> runs;        // the readable inputs
+  eval::EvalTotals totals;            // over every run's encounters
+  std::vector<std::string> warnings;  // damaged logs, unknown --ownship, mission values not used, ...
+  std::vector<std::string> errors;    // inputs that could not be read at all (exit 1)
+};
+
+/// The parameters of `vessel` as ownship: the defaults, then from the mission (when given) the
+/// shoreside collisions block's collision_range and the vessel's first avd_colregs template:
+/// alert_range (its alert_range, or pwt_outer_dist when that is -1), safe_cpa and in_extremis_range
+/// (max_util_cpa_dist), then `alert_range` when set. A mission whose values do not make valid
+/// parameters adds a warning and keeps the defaults for them.
+OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, std::optional<double> alert_range,
+                             std::vector<std::string>& warnings);
+
+/// Reads and evaluates every input (a run directory). Never throws for bad input: it lands in
+/// errors / warnings.
+Analysis analyse(const std::vector<std::string>& inputs, const Options& o);
+
+/// `forehand encounters`'s codes (alogcd's): 1 an input could not be read, 2 collisions, 3 no
+/// encounters, else 0.
+int exit_code(const Analysis& a);
+
+}  // namespace forehand::tools::colregs
