@@ -98,30 +98,44 @@ Window window_of(const std::vector<TrackPoint>& own, size_t i0, size_t i1, const
   return w;
 }
 
-// Every sample time of either track inside [t0, t1], so the relative motion is linear between them.
-std::vector<double> joint_times(const std::vector<TrackPoint>& a, const std::vector<TrackPoint>& b, double t0, double t1) {
-  std::vector<double> ts;
-  for (const auto* track : {&a, &b})
-    for (const auto& p : *track)
-      if (p.t >= t0 && p.t <= t1) ts.push_back(p.t);
-  std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-  return ts;
+// Calls f(t) for every sample time of either track inside [t0, t1], in increasing order and once
+// each, until f returns false: the relative motion is linear between successive times. Lazy, so a
+// search that stops early does not walk the rest of a long run.
+template <class F>
+void for_each_joint_time(const std::vector<TrackPoint>& a, const std::vector<TrackPoint>& b, double t0, double t1, F f) {
+  const auto from = [t0](const std::vector<TrackPoint>& v) {
+    return std::lower_bound(v.begin(), v.end(), t0, [](const TrackPoint& p, double t) { return p.t < t; });
+  };
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  for (auto i = from(a), j = from(b);;) {
+    const double ta = i != a.end() ? i->t : kNever, tb = j != b.end() ? j->t : kNever;
+    const double t = std::min(ta, tb);
+    if (!(t <= t1)) return;
+    if (ta == t) ++i;
+    if (tb == t) ++j;
+    if (!f(t)) return;
+  }
 }
 
-void find_cpa(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>& contact, const std::vector<double>& ts,
-              Encounter& e) {
+// Ownship's position relative to the contact at t (both interpolated), and the contact there.
+std::pair<Vec2, TrackPoint> relative(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>& contact, double t) {
+  const TrackPoint cn = *at(contact, t);
+  return {pos(*at(own, t)) - pos(cn), cn};
+}
+
+void find_cpa(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>& contact, Encounter& e) {
   e.cpa = std::numeric_limits<double>::infinity();
-  Vec2 prev{0, 0};
-  for (size_t k = 0; k < ts.size(); ++k) {
-    const Vec2 r = pos(*at(own, ts[k])) - pos(*at(contact, ts[k]));
-    const auto ap = encounter::closest_approach(k == 0 ? r : prev, r);
+  std::optional<std::pair<double, Vec2>> prev;
+  for_each_joint_time(own, contact, e.t_alert, e.t_end, [&](double t) {
+    const Vec2 r = relative(own, contact, t).first;
+    const auto ap = encounter::closest_approach(prev ? prev->second : r, r);
     if (ap.range < e.cpa) {
       e.cpa = ap.range;
-      e.t_cpa = k == 0 ? ts[0] : ts[k - 1] + ap.s * (ts[k] - ts[k - 1]);
+      e.t_cpa = prev ? prev->first + ap.s * (t - prev->first) : t;
     }
-    prev = r;
-  }
+    prev = {t, r};
+    return true;
+  });
 }
 
 // Where ownship first crosses the contact's bow-stern line after the alert: the sign change of its
@@ -130,25 +144,25 @@ void find_cpa(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>&
 // on past the encounter while the range stays within pass_range_factor x alert_range.
 Pass find_pass(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>& contact, double t_alert,
                const EvalParams& p) {
-  const double t_last = std::min(own.back().t, contact.back().t);
-  const auto ts = joint_times(own, contact, t_alert, t_last);
+  Pass pass = Pass::none;
   double lat_prev = 0, lon_prev = 0;
-  for (size_t k = 0; k < ts.size(); ++k) {
-    const TrackPoint cn = *at(contact, ts[k]);
-    const Vec2 r = pos(*at(own, ts[k])) - pos(cn);
-    if (r.norm() > p.pass_range_factor * p.alert_range) break;
+  for_each_joint_time(own, contact, t_alert, std::min(own.back().t, contact.back().t), [&](double t) {
+    const auto [r, cn] = relative(own, contact, t);
+    if (r.norm() > p.pass_range_factor * p.alert_range) return false;
     const Vec2 u = geom::heading_vector(cn.heading);
     const double lon = u.dot(r);
     double lat = u.x() * r.y() - u.y() * r.x();
     if (std::fabs(lat) < kOnLine) lat = 0;  // rounding must not make a vessel on the line "cross" it
-    if (k > 0 && lat_prev != 0 && (lat == 0 || (lat > 0) != (lat_prev > 0))) {
+    if (lat_prev != 0 && (lat == 0 || (lat > 0) != (lat_prev > 0))) {
       const double f = lat_prev / (lat_prev - lat);
-      return lon_prev + f * (lon - lon_prev) > 0 ? Pass::ahead : Pass::astern;
+      pass = lon_prev + f * (lon - lon_prev) > 0 ? Pass::ahead : Pass::astern;
+      return false;
     }
     lat_prev = lat;
     lon_prev = lon;
-  }
-  return Pass::none;
+    return true;
+  });
+  return pass;
 }
 
 // The window of the manoeuvre's size: from its start to the CPA (after it ownship resumes its
@@ -238,7 +252,7 @@ Encounter evaluate_one(const std::string& own_name, const std::vector<TrackPoint
   e.cn_os_rel_bng = g.cn_os;
   e.predicted_cpa = g.predicted_cpa;
 
-  find_cpa(own, contact, joint_times(own, contact, e.t_alert, e.t_end), e);
+  find_cpa(own, contact, e);
   e.pass = find_pass(own, contact, e.t_alert, p);
   e.collision = e.cpa <= p.collision_range;
 
