@@ -382,11 +382,16 @@ EvalReport evaluate(const Tracks& tracks, const EvalParams& p) {
     return p.encounter_ownships.empty() ||
            std::find(p.encounter_ownships.begin(), p.encounter_ownships.end(), name) != p.encounter_ownships.end();
   };
+  const auto ignored = [&](const std::string& a, const std::string& b) {
+    return std::any_of(p.ignored_pairs.begin(), p.ignored_pairs.end(), [&](const auto& q) {
+      return (q.first == a && q.second == b) || (q.first == b && q.second == a);
+    });
+  };
   EvalReport r;
   for (const auto& [own_name, own] : tracks) {
     if (!wanted(own_name)) continue;
     for (const auto& [cn_name, contact] : tracks)
-      if (cn_name != own_name) evaluate_pair(own_name, own, cn_name, contact, p, r.encounters);
+      if (cn_name != own_name && !ignored(own_name, cn_name)) evaluate_pair(own_name, own, cn_name, contact, p, r.encounters);
   }
   std::sort(r.encounters.begin(), r.encounters.end(), [](const Encounter& a, const Encounter& b) {
     return std::tie(a.t_alert, a.ownship, a.contact) < std::tie(b.t_alert, b.ownship, b.contact);

@@ -89,6 +89,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace forehand::colregs {
@@ -137,6 +138,8 @@ struct EvalParams {
   double thrash_time = 10;
   /// Evaluate only these vessels as ownship (every vessel is still a contact); empty = all.
   std::vector<std::string> encounter_ownships;
+  /// Pairs never evaluated, either order (e.g. those the shoreside's ignore_groups leave out).
+  std::vector<std::pair<std::string, std::string>> ignored_pairs;
 
   /// Throws std::invalid_argument naming the field and the allowed range: every value finite;
   /// 0 <= collision_range < safe_cpa; alert_range > 0; release_factor, pass_range_factor >= 1; in_extremis_range >= 0;
@@ -205,7 +208,8 @@ struct EvalReport {
   EvalTotals totals;
 };
 
-/// Evaluates every ordered pair of `tracks` (ownships filtered by p.encounter_ownships). Throws
+/// Evaluates every ordered pair of `tracks` (ownships filtered by p.encounter_ownships, pairs by
+/// p.ignored_pairs). Throws
 /// std::invalid_argument for bad parameters (EvalParams::validate) or a track that is not
 /// strictly time-sorted or holds a non-finite value (naming the vessel and sample).
 EvalReport evaluate(const Tracks& tracks, const EvalParams& p);

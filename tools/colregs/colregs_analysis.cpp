@@ -1,8 +1,8 @@
 #include "tools/colregs/colregs_analysis.hpp"
 
 #include <algorithm>
-#include <set>
 
+#include "encounter/encounter_detector.hpp"
 #include "mission/config_error.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
 #include "tools/colregs/colregs_tracks.hpp"
@@ -56,6 +56,15 @@ OwnshipParams ownship_params(const mission::Mission* m, const std::string& vesse
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> ignored_pairs(const mission::Mission& m) {
+  const auto params = shoreside::collisions_config(m).params;
+  std::vector<std::pair<std::string, std::string>> out;
+  for (size_t i = 0; i < m.vessels.size(); ++i)
+    for (size_t j = i + 1; j < m.vessels.size(); ++j)
+      if (encounter::ignored_pair(params, m.vessels[i].group, m.vessels[j].group)) out.emplace_back(m.vessels[i].name, m.vessels[j].name);
+  return out;
+}
+
 Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
   Analysis a;
   std::vector<eval::Encounter> all;
@@ -71,12 +80,18 @@ Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
     r.run = input;
     r.source = tracks.source;
     const mission::Mission* m = tracks.mission ? &*tracks.mission : nullptr;
+    try {
+      if (m) r.ignored_pairs = ignored_pairs(*m);
+    } catch (const std::exception& e) {  // a bad shoreside block: every pair is evaluated
+      a.warnings.push_back(std::string(e.what()) + "; no pair is ignored");
+    }
     // One evaluation per ownship: each may have its own alert range and CPA thresholds.
     for (const auto& [name, track] : tracks.tracks) {
       if (!o.ownship.empty() && name != o.ownship) continue;
       ownship_seen = true;
       OwnshipParams op = ownship_params(m, name, o.alert_range, a.warnings);
       op.params.encounter_ownships = {name};
+      op.params.ignored_pairs = r.ignored_pairs;
       try {
         const auto report = eval::evaluate(tracks.tracks, op.params);
         r.encounters.insert(r.encounters.end(), report.encounters.begin(), report.encounters.end());

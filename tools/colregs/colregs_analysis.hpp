@@ -30,6 +30,7 @@ struct RunResult {
   std::string run;                                // the directory as given
   std::map<std::string, std::string> source;      // per vessel: "NAV" or "NODE_REPORT"
   std::vector<OwnshipParams> ownships;            // the vessels evaluated as ownship, in name order
+  std::vector<std::pair<std::string, std::string>> ignored_pairs;  // by the shoreside's ignore_groups
   std::vector<eval::Encounter> encounters;        // sorted by (t_alert, ownship, contact)
 };
 
@@ -48,6 +49,10 @@ struct Analysis {
 /// parameters adds a warning and keeps the defaults for them.
 OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, std::optional<double> alert_range,
                              std::vector<std::string>& warnings);
+
+/// The pairs of the mission's vessels that its shoreside collisions block's ignore_groups leaves
+/// out (both vessels' groups listed), so that the evaluation counts what `forehand encounters` does.
+std::vector<std::pair<std::string, std::string>> ignored_pairs(const mission::Mission& m);
 
 /// Reads and evaluates every input (a run directory). Never throws for bad input: it lands in
 /// errors / warnings.

@@ -118,7 +118,9 @@ nlohmann::json to_json(const Analysis& a) {
   j["runs"] = nlohmann::json::array();
   j["encounters"] = nlohmann::json::array();
   for (const auto& r : a.runs) {
-    nlohmann::json run{{"run", r.run}, {"vessels", r.source}, {"ownships", nlohmann::json::array()}};
+    nlohmann::json run{{"run", r.run}, {"vessels", r.source}, {"ownships", nlohmann::json::array()},
+                       {"ignored_pairs", nlohmann::json::array()}};
+    for (const auto& [x, y] : r.ignored_pairs) run["ignored_pairs"].push_back({x, y});
     for (const auto& o : r.ownships) {
       run["ownships"].push_back({{"vessel", o.vessel},
                                  {"from", o.from},
@@ -145,6 +147,11 @@ std::string format_report(const Analysis& a) {
       os << "  ownship " << o.vessel << ": alert_range " << fixed(o.params.alert_range, 1) << " m, safe_cpa "
          << fixed(o.params.safe_cpa, 1) << " m, collision_range " << fixed(o.params.collision_range, 1)
          << " m, in_extremis_range " << fixed(o.params.in_extremis_range, 1) << " m (" << o.from << ")\n";
+    }
+    if (!r.ignored_pairs.empty()) {
+      os << "  pairs not evaluated (shoreside ignore_groups):";
+      for (const auto& [x, y] : r.ignored_pairs) os << " " << x << "/" << y;
+      os << "\n";
     }
     os << "\n  t_alert  ownship    contact    situation        role      man_t  man_rng side       course  speed appr"
           "   cpa_m    t_cpa pass   score  flags\n";

@@ -12,7 +12,8 @@ namespace forehand::tools::colregs {
 /// JSON of the analysis:
 ///   {"runs": [{"run", "vessels": {name: "NAV" | "NODE_REPORT"},
 ///              "ownships": [{"vessel", "from", "alert_range_m", "safe_cpa_m", "collision_range_m",
-///                            "in_extremis_range_m"}]}],
+///                            "in_extremis_range_m"}],
+///              "ignored_pairs": [[a, b]] (pairs the shoreside's ignore_groups leaves out)}],
 ///    "encounters": [{"run", "ownship", "contact", "t_alert", "range_alert_m", "t_end",
 ///                    "os_cn_rel_bng_deg", "cn_os_rel_bng_deg", "predicted_cpa_m", "situation", "role",
 ///                    "manoeuvre": null | {"t", "range_m", "side", "course_change_deg",

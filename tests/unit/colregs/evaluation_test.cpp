@@ -347,6 +347,9 @@ TEST(ColregsEvalEpisodes, OwnshipFilterAndNoEncounter) {
   const auto r = evaluate(t, p);
   ASSERT_EQ(r.encounters.size(), 1u);
   EXPECT_EQ(r.encounters[0].ownship, "slow");
+  EvalParams ignore;
+  ignore.ignored_pairs = {{"slow", "fast"}};  // either order
+  EXPECT_TRUE(evaluate(t, ignore).encounters.empty());
 }
 
 TEST(ColregsEvalInput, RejectsBadTracksAndParams) {

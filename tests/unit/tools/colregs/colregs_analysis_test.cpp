@@ -168,6 +168,21 @@ TEST(ColregsAnalysis, AlertRangeOptionAndOwnshipFilter) {
   EXPECT_EQ(exit_code(none), 3);
 }
 
+TEST(ColregsAnalysis, PairsTheShoresideIgnoresAreNotEvaluated) {
+  const auto run = crossing_run("ignored");
+  std::string m = kMission;
+  m.replace(m.find("collision_range: 4}"), 19, "collision_range: 4, ignore_groups: contacts}");
+  for (const char* name : {"  - name: a\n", "  - name: b\n"}) m.insert(m.find(name) + std::string(name).size(), "    group: contacts\n");
+  std::ofstream(run / "mission.yaml") << m;
+  const Analysis a = analyse({run.string()}, {});
+  EXPECT_TRUE(a.warnings.empty()) << a.warnings.front();
+  ASSERT_EQ(a.runs.at(0).ignored_pairs.size(), 1u);
+  EXPECT_EQ(a.runs[0].ignored_pairs[0], std::make_pair(std::string("a"), std::string("b")));
+  EXPECT_EQ(a.totals.encounters, 0);
+  EXPECT_EQ(exit_code(a), 3);
+  EXPECT_NE(format_report(a).find("pairs not evaluated (shoreside ignore_groups): a/b"), std::string::npos);
+}
+
 TEST(ColregsAnalysis, TruncatedLogWarnsAndUsesWhatIsBeforeTheDamage) {
   const auto run = crossing_run("truncated");
   const fs::path b = run / "logs" / "b.lcmlog";
