@@ -72,7 +72,9 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     const auto s = run_inprocess(r.mission, d, o, [sim_time](double t) {
       std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed);
     });
-    write_file_atomically(dir / "row.json", make_row(r, s, ownship).dump(1) + "\n");
+    nlohmann::json row = make_row(r, s, ownship);
+    add_colregs_metrics(row, dir, ownship);  // from the logs, so before they may be dropped
+    write_file_atomically(dir / "row.json", row.dump(1) + "\n");
     if (drop_logs) fs::remove_all(d.logs());  // after the row: a kill in between only leaves logs behind
     rc = 0;
   } catch (const std::exception& ex) {

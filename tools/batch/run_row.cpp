@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "tools/colregs/colregs_analysis.hpp"
+#include "tools/text/format.hpp"
+
 namespace forehand::tools {
 
 const std::vector<Metric>& batch_metrics() {
@@ -17,6 +20,12 @@ const std::vector<Metric>& batch_metrics() {
       {"ownship_transits", "ownship transits"},
       {"ownship_mean_speed_mps", "ownship mean speed (m/s)"},
       {"time_per_crossing_s", "time per crossing (s)"},
+      // After the first ten so that existing columns keep their places.
+      {"colregs_encounters", "COLREGS encounters (ownship)"},
+      {"colregs_starboard_first_rate", "COLREGS starboard-first rate"},
+      {"colregs_stand_on_kept_rate", "COLREGS stand-on kept rate"},
+      {"colregs_mean_protocol", "COLREGS mean protocol score"},
+      {"colregs_mean_score", "COLREGS mean score"},
   };
   return m;
 }
@@ -80,16 +89,24 @@ nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& s, const st
   return row;
 }
 
+void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship) {
+  const auto a = colregs::analyse({run_dir.string()}, {ownship, std::nullopt});
+  auto& m = row["metrics"];
+  const auto& t = a.totals;
+  const bool ok = a.errors.empty();
+  const auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  m["colregs_encounters"] = ok ? nlohmann::json(t.encounters) : nlohmann::json(nullptr);
+  m["colregs_starboard_first_rate"] = ok ? opt(t.starboard_first_rate) : nullptr;
+  m["colregs_stand_on_kept_rate"] =
+      ok && t.stand_on_required ? nlohmann::json(static_cast<double>(t.stand_on_kept) / t.stand_on_required) : nullptr;
+  m["colregs_mean_protocol"] = ok && t.encounters ? nlohmann::json(t.mean_protocol) : nullptr;
+  m["colregs_mean_score"] = ok && t.encounters ? nlohmann::json(t.mean_score) : nullptr;
+}
+
 namespace {
 std::string cell(const nlohmann::json& v) {
   if (v.is_null()) return "";
-  if (v.is_string()) {  // RFC 4180 quoting when a chosen value holds a comma, quote or newline
-    const std::string t = v.get<std::string>();
-    if (t.find_first_of(",\"\n") == std::string::npos) return t;
-    std::string q = "\"";
-    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  }
+  if (v.is_string()) return text::csv_field(v.get<std::string>());  // a chosen value may hold a comma
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());

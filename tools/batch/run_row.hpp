@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ const std::vector<Metric>& batch_metrics();
 /// The row of `run` from its summary. Encounters count only pairs with the ownship in them.
 /// Also holds "encounter_cpas_m" (every encounter's CPA, for the plots; not a CSV column).
 nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& summary, const std::string& ownship);
+
+/// Adds the COLREGS evaluation of the ownship in the run directory's logs (`forehand colregs
+/// RUN_DIR --ownship OWNSHIP`) to row["metrics"]: colregs_encounters, colregs_starboard_first_rate,
+/// colregs_stand_on_kept_rate, colregs_mean_protocol, colregs_mean_score (null when undefined or the
+/// logs cannot be read).
+void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship);
 
 /// runs.csv: a header and one line per row, columns group, index, seed, the draws, the metrics.
 std::string rows_csv(const std::vector<nlohmann::json>& rows, const Experiment& e);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "geom/angles.hpp"
+#include "tools/batch/run_row.hpp"
 #include "tools/colregs/colregs_report.hpp"
 #include "unit/tools/logs/log_writer.hpp"
 
@@ -166,6 +168,26 @@ TEST(ColregsAnalysis, AlertRangeOptionAndOwnshipFilter) {
   const Analysis none = analyse({run.string()}, {"zed", std::nullopt});
   EXPECT_TRUE(any_warning(none, "--ownship zed: no such vessel"));
   EXPECT_EQ(exit_code(none), 3);
+}
+
+TEST(ColregsAnalysis, BatchRowMetrics) {
+  // a gives way (starboard first) to b; as ownship a has one encounter and no stand-on role.
+  nlohmann::json row{{"metrics", nlohmann::json::object()}};
+  add_colregs_metrics(row, crossing_run("batch"), "a");
+  const auto& m = row["metrics"];
+  EXPECT_EQ(m["colregs_encounters"], 1);
+  EXPECT_EQ(m["colregs_starboard_first_rate"], 1.0);
+  EXPECT_TRUE(m["colregs_stand_on_kept_rate"].is_null());
+  EXPECT_GT(m["colregs_mean_score"].get<double>(), 0);
+  for (const char* key : {"colregs_encounters", "colregs_mean_protocol", "colregs_mean_score"}) {
+    EXPECT_TRUE(std::any_of(batch_metrics().begin(), batch_metrics().end(),
+                            [&](const Metric& x) { return std::string(x.key) == key; }))
+        << key;
+  }
+  EXPECT_EQ(std::string(batch_metrics()[9].key), "time_per_crossing_s");  // existing columns keep their places
+  nlohmann::json bad{{"metrics", nlohmann::json::object()}};
+  add_colregs_metrics(bad, fs::path(::testing::TempDir()) / "forehand_colregs_no_such_run", "a");
+  EXPECT_TRUE(bad["metrics"]["colregs_encounters"].is_null());
 }
 
 TEST(ColregsAnalysis, PairsTheShoresideIgnoresAreNotEvaluated) {
