@@ -92,13 +92,13 @@
 #include <utility>
 #include <vector>
 
+#include "geom/track_point.hpp"
+
 namespace forehand::colregs {
 
-/// One sample of a vessel's track: mission seconds, local metres (x east, y north), compass degrees,
-/// m/s.
-struct TrackPoint {
-  double t, x, y, heading, speed;
-};
+/// One sample of a vessel's track {t, x, y, heading, speed}: mission seconds, local metres (x east,
+/// y north), compass degrees, m/s (the type the replay's tracks use too).
+using TrackPoint = geom::TrackPoint;
 /// Per vessel, time-sorted (strictly increasing t), every value finite.
 using Tracks = std::map<std::string, std::vector<TrackPoint>>;
 

@@ -3,15 +3,10 @@
 # --json / --csv agreeing with it, --ownship, the alogcd exit codes, bad arguments and damaged input.
 source "$(dirname "$0")/lib.sh"
 FH="$BIN/forehand"
-"$FH" run "$SRC/tests/integration/fixtures/colregs_crossing.yaml" --out "$WORK/run" -q > /dev/null
+"$FH" run "$SRC/missions/colregs_crossing.yaml" --out "$WORK/run" -q > /dev/null
 RUN="$WORK/run"
 
-col() {  # col ARGS... -> stdout in $WORK/out, stderr in $WORK/err, exit code in $rc
-  set +e; "$FH" colregs "$@" > "$WORK/out" 2> "$WORK/err"; rc=$?; set -e
-}
-want_rc() {  # want_rc CODE WHAT
-  [ "$rc" = "$1" ] || fail "$2: exit $rc, want $1 (stderr: $(cat "$WORK/err"))"
-}
+col() { capture "$FH" colregs "$@"; }  # -> $WORK/out, $WORK/err, $rc (lib.sh)
 
 # The report: both vessels avoid, so encounters and no collision (exit 0).
 col "$RUN"
@@ -80,5 +75,5 @@ col "$WORK/cut"
 grep -qE "alder.lcmlog: .* at byte [0-9]+ \(event [0-9]+; last good event at log time [0-9.]+ s\)" "$WORK/err" \
   || fail "truncation warning: $(cat "$WORK/err")"
 
-"$FH" colregs --help | grep -qF "forehand colregs runs/two" || fail "--help has no example"
+"$FH" colregs --help | grep -qF "forehand colregs runs/crossing" || fail "--help has no example"
 echo "colregs: ok ($n encounters)"

@@ -9,12 +9,7 @@ FH="$BIN/forehand"
 "$FH" run "$MISSION" --duration 900 --out "$WORK/run" -q > /dev/null
 RUN="$WORK/run"
 
-enc() {  # enc ARGS... -> stdout in $WORK/out, stderr in $WORK/err, exit code in $rc
-  set +e; "$FH" encounters "$@" > "$WORK/out" 2> "$WORK/err"; rc=$?; set -e
-}
-want_rc() {  # want_rc CODE WHAT
-  [ "$rc" = "$1" ] || fail "$2: exit $rc, want $1 (stderr: $(cat "$WORK/err"))"
-}
+enc() { capture "$FH" encounters "$@"; }  # -> $WORK/out, $WORK/err, $rc (lib.sh)
 
 # The report and its exit code: 2 with collisions, else 0 (the run has encounters).
 enc "$RUN"

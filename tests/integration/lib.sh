@@ -19,3 +19,10 @@ in_own_netns() {
 json() {  # json FILE EXPR  -> prints the value of a python expression over the document j
   python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"
 }
+
+capture() {  # capture CMD ARGS... -> stdout in $WORK/out, stderr in $WORK/err, exit code in $rc
+  set +e; "$@" > "$WORK/out" 2> "$WORK/err"; rc=$?; set -e
+}
+want_rc() {  # want_rc CODE WHAT: fails unless the last capture exited with CODE
+  [ "$rc" = "$1" ] || fail "$2: exit $rc, want $1 (stderr: $(cat "$WORK/err"))"
+}

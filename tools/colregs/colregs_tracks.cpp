@@ -61,13 +61,6 @@ void warn_dropped(const fs::path& log, const char* what, const Dropped& d, RunTr
   }
 }
 
-// Relayed reports repeat poses and logs can interleave: time order, one sample per time.
-void sort_unique(std::vector<TrackPoint>& track) {
-  std::stable_sort(track.begin(), track.end(), [](const TrackPoint& a, const TrackPoint& b) { return a.t < b.t; });
-  track.erase(std::unique(track.begin(), track.end(), [](const TrackPoint& a, const TrackPoint& b) { return a.t == b.t; }),
-              track.end());
-}
-
 std::vector<std::string> vessel_names(const fs::path& run_dir, RunTracks& out) {
   std::vector<std::string> names;
   const fs::path file = run_dir / "mission.yaml";
@@ -133,7 +126,7 @@ RunTracks read_run_tracks(const fs::path& run_dir) {
         out.warnings.push_back(run_dir.string() + ": no NAV or NODE_REPORT of " + name + " in the logs (not evaluated)");
         continue;
       }
-      sort_unique(track);
+      geom::sort_unique_by_time(track);
       out.source[name] = label;
       out.tracks[name] = std::move(track);
     }

@@ -6,6 +6,7 @@
 #include "tools/colregs/colregs_analysis.hpp"
 #include "tools/colregs/colregs_report.hpp"
 #include "tools/forehand/commands.hpp"
+#include "tools/forehand/report_output.hpp"
 
 namespace forehand::cli {
 
@@ -24,11 +25,9 @@ int colregs(const ColregsArgs& a) {
     return kEncountersUnreadable;
   }
   const auto analysis = tools::colregs::analyse(a.inputs, {a.ownship, a.alert_range});
-  for (const auto& e : analysis.errors) std::cerr << "forehand colregs: " << e << "\n";
-  for (const auto& w : analysis.warnings) std::cerr << "forehand colregs: warning: " << w << "\n";
+  print_problems("colregs", analysis.errors, analysis.warnings);
   if (a.json) {
-    // A garbled name in a log must not stop the report: invalid UTF-8 is replaced, not thrown.
-    std::cout << tools::colregs::to_json(analysis).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    print_json(tools::colregs::to_json(analysis));
   } else if (a.csv) {
     std::cout << tools::colregs::format_csv(analysis);
   } else {
@@ -60,16 +59,24 @@ void add_colregs(CLI::App& app, int& exit_code) {
       "Tracks are each vessel's NAV (logs/<vessel>.lcmlog), else the shoreside's NODE_REPORTs. A truncated\n"
       "or corrupt log gives a warning naming where the damage starts, and the samples before it are used.\n"
       "Example:\n"
-      "  forehand run missions/fleet/two.yaml --duration 300 --out runs/two\n"
-      "  forehand colregs runs/two --ownship alder\n"
-      "Output:\n"
-      "  Evaluating COLREGS encounters in run : runs/two\n"
-      "    ownship alder: alert_range 60.0 m, safe_cpa 30.0 m, collision_range 5.0 m, ... (defaults)\n"
-      "    t_alert  ownship    contact    situation        role      man_t  man_rng side   ...  score  flags\n"
-      "       61.0  alder      birch      crossing_giveway giveway    63.5    57.1 starboard ...  0.92  -\n"
+      "  forehand run missions/colregs_crossing.yaml --out runs/crossing\n"
+      "  forehand colregs runs/crossing\n"
+      "Output (abridged):\n"
+      "  Evaluating COLREGS encounters in run : runs/crossing\n"
+      "    ownship alder: alert_range 60.0 m, safe_cpa 30.0 m, collision_range 5.0 m, in_extremis_range 30.0 m (...)\n"
+      "    t_alert  ownship    contact    situation        role      man_t  man_rng side       course  speed appr   cpa_m ...\n"
+      "       55.0  alder      birch      crossing_giveway giveway      56.4    56.0 starboard   +82.4   -15% yes    28.10 ...\n"
+      "       55.0  birch      alder      crossing_standon standon         -       - none            -      - -      28.10 ...\n"
       "  =========================================\n"
       "  COLREGS Report:\n"
+      "  =========================================\n"
+      "  Encounters:      6  (safe 0, headon 0, overtaking 0, overtaken 0, crossing_giveway 3, crossing_standon 3)\n"
+      "  Starboard first: 3/3  (100%)\n"
       "  ...\n"
+      "  Mean scores:     safety 0.90  protocol 0.88  score 0.78\n"
+      "Other uses:\n"
+      "  forehand colregs runs/crossing --ownship alder --csv   # one row per encounter of alder\n"
+      "  forehand colregs runs/*/ --alert-range 80 --json      # every run, one alert range\n"
       "Exit codes (alogcd's): 0 ok, 1 an input cannot be read or bad arguments, 2 collisions, 3 no encounters.");
   sub->callback([a, &exit_code] { exit_code = colregs(*a); });
 }

@@ -7,6 +7,7 @@
 #include "tools/encounters/encounter_analysis.hpp"
 #include "tools/encounters/encounter_report.hpp"
 #include "tools/forehand/commands.hpp"
+#include "tools/forehand/report_output.hpp"
 
 namespace forehand::cli {
 
@@ -62,11 +63,9 @@ int encounters(const EncountersArgs& a) {
   }
   if (!a.mission.empty()) o.mission = a.mission;
   const auto analysis = tools::encounters::analyse(a.inputs, o);
-  for (const auto& e : analysis.errors) std::cerr << "forehand encounters: " << e << "\n";
-  for (const auto& w : analysis.warnings) std::cerr << "forehand encounters: warning: " << w << "\n";
+  print_problems("encounters", analysis.errors, analysis.warnings);
   if (a.json) {
-    // A garbled name in a log must not stop the report: invalid UTF-8 is replaced, not thrown.
-    std::cout << tools::encounters::to_json(analysis).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    print_json(tools::encounters::to_json(analysis));
   } else if (a.csv) {
     std::cout << tools::encounters::format_csv(analysis);
   } else if (a.terse) {

@@ -6,16 +6,12 @@
 #include <cstddef>
 #include <vector>
 
+#include "geom/track_point.hpp"
+
 namespace forehand::replay {
 
 /// One pose of a vessel. Mission time, metres east/north, compass degrees, m/s.
-struct Pose {
-  double t = 0;
-  double x = 0;
-  double y = 0;
-  double heading = 0;
-  double speed = 0;
-};
+using Pose = geom::TrackPoint;
 
 /// At most `max_points` (>= 2) of `poses` (in time order), always the first and the last. Starting
 /// from those two, it keeps adding the pose farthest from where linear interpolation in time

@@ -205,12 +205,6 @@ void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::str
   if (garbled) d.warnings.push_back(path.string() + ": " + std::to_string(garbled) + " message(s) could not be decoded (skipped)");
 }
 
-// Relayed reports may repeat a pose: time order, one pose per time.
-void sort_unique(std::vector<Pose>& poses) {
-  std::stable_sort(poses.begin(), poses.end(), [](const Pose& a, const Pose& b) { return a.t < b.t; });
-  poses.erase(std::unique(poses.begin(), poses.end(), [](const Pose& a, const Pose& b) { return a.t == b.t; }), poses.end());
-}
-
 }  // namespace
 
 ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options) {
@@ -260,7 +254,7 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
   bool any = false;
   double lo = INFINITY, hi = -INFINITY;
   for (auto& t : d.tracks) {
-    sort_unique(t.poses);
+    geom::sort_unique_by_time(t.poses);
     t.samples_read = t.poses.size();
     t.poses = decimate(t.poses, options.max_points, options.tolerance_m);
     if (t.poses.empty()) continue;
