@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "geom/angles.hpp"
@@ -60,6 +61,58 @@ EvalParams own_only(EvalParams p = {}) {
 Tracks crossing(const std::vector<Leg>& own_legs) {
   return {{"os", sail(0, 0, own_legs)}, {"cn", sail(100, 100, {{100, 270, 2}})}};
 }
+
+// The contact 50 m off ownship's bow at relative bearing os_cn (ownship at the origin heading north at
+// 2 m/s), heading so that ownship is at relative bearing cn_os off its bow, at the speed that puts
+// it on a collision course (s u_cn - k d = v_os for the unit line of sight d from the contact to
+// ownship, with k > 0 the closing speed); `speed` where u_cn and d are parallel.
+struct SectorCase {
+  const char* name;
+  double os_cn, cn_os;
+  Situation situation;
+  double speed = 0;
+};
+
+class ColregsEvalSector : public ::testing::TestWithParam<SectorCase> {};
+
+TEST_P(ColregsEvalSector, SituationAtTheAlert) {
+  const auto& c = GetParam();
+  const geom::Vec2 cn = 50 * geom::heading_vector(c.os_cn);
+  const double heading = geom::angle360(c.os_cn + 180 - c.cn_os);
+  const geom::Vec2 u = geom::heading_vector(heading), d = -cn.normalized(), v = geom::velocity(0, 2);
+  const double det = d.x() * u.y() - u.x() * d.y();
+  double speed = c.speed;
+  if (std::fabs(det) > 1e-9) {
+    speed = (d.x() * v.y() - v.x() * d.y()) / det;
+    ASSERT_GT((u.x() * v.y() - v.x() * u.y()) / det, 0) << "not closing";
+  }
+  ASSERT_GT(speed, 0);
+  const Tracks t{{"os", sail(0, 0, {{30, 0, 2}})}, {"cn", sail(cn.x(), cn.y(), {{30, heading, speed}})}};
+  const Encounter e = only(evaluate(t, own_only()), "os");
+  EXPECT_DOUBLE_EQ(e.t_alert, 0);
+  EXPECT_NEAR(e.os_cn_rel_bng, c.os_cn, 1e-9);
+  EXPECT_NEAR(geom::angle180(e.cn_os_rel_bng - c.cn_os), 0, 1e-9);
+  EXPECT_LT(e.predicted_cpa, 1e-6);
+  EXPECT_EQ(e.situation, c.situation);
+  EXPECT_EQ(e.role, role_of(c.situation));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sectors, ColregsEvalSector,
+    ::testing::Values(SectorCase{"dead_ahead_reciprocal", 0, 0, Situation::headon, 2},
+                      SectorCase{"nearly_reciprocal", 10, 350, Situation::headon},
+                      SectorCase{"just_off_headon", 14, 346, Situation::crossing_giveway},
+                      SectorCase{"starboard_bow", 45, 315, Situation::crossing_giveway},
+                      SectorCase{"starboard_beam", 100, 290, Situation::crossing_giveway},
+                      SectorCase{"port_bow", 315, 45, Situation::crossing_standon},
+                      SectorCase{"port_beam", 260, 70, Situation::crossing_standon},
+                      SectorCase{"overtaking_dead_astern", 0, 180, Situation::overtaking, 1},
+                      SectorCase{"overtaking_on_starboard_bow", 20, 210, Situation::overtaking},
+                      SectorCase{"overtaking_on_port_bow", 340, 150, Situation::overtaking},
+                      SectorCase{"overtaken_dead_astern", 180, 0, Situation::overtaken, 3},
+                      SectorCase{"overtaken_starboard_quarter", 150, 350, Situation::overtaken},
+                      SectorCase{"overtaken_port_quarter", 210, 10, Situation::overtaken}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(ColregsEvalSituation, HeadOnStarboardTurn) {
   // Reciprocal courses on one line; ownship turns 45 to starboard at t 40, at range 40 m.

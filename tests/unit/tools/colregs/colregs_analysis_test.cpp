@@ -170,6 +170,23 @@ TEST(ColregsAnalysis, AlertRangeOptionAndOwnshipFilter) {
   EXPECT_EQ(exit_code(none), 3);
 }
 
+TEST(ColregsAnalysis, MissionValuesThatMakeNoValidParametersWarn) {
+  // max_util_cpa_dist 2 m is below the 4 m collision range: safe_cpa would be < collision_range.
+  std::string m = kMission;
+  m.replace(m.find("max_util_cpa_dist: 25, min_util_cpa_dist: 10"), 44, "max_util_cpa_dist: 2, min_util_cpa_dist: 1");
+  const auto mission = mission::parse_mission(m, "bad.yaml");
+  std::vector<std::string> warnings;
+  const auto op = ownship_params(&mission, "a", std::nullopt, warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("bad.yaml: ownship a: need 0 <= collision_range < safe_cpa"), std::string::npos) << warnings[0];
+  EXPECT_EQ(op.from, "defaults");
+  EXPECT_DOUBLE_EQ(op.params.safe_cpa, 30);
+  // Without a mission: the defaults; --alert-range still applies.
+  const auto plain = ownship_params(nullptr, "a", 45.0, warnings);
+  EXPECT_DOUBLE_EQ(plain.params.alert_range, 45);
+  EXPECT_EQ(plain.from, "defaults, --alert-range");
+}
+
 TEST(ColregsAnalysis, BatchRowMetrics) {
   // a gives way (starboard first) to b; as ownship a has one encounter and no stand-on role.
   nlohmann::json row{{"metrics", nlohmann::json::object()}};
