@@ -18,9 +18,9 @@
 //   safe        the vessels are not closing, or the straight-line CPA with both holding course and
 //               speed is above safe_cpa (default 30 m, the thesis's max_util_cpa_dist: the CPA
 //               AvdColregs counts as "all clear");
-//   headon      both |relative bearings| <= headon_bearing (12 deg, V19's headon_abs_relbng_thresh;
-//               the literature uses +/-6 to +/-15 deg, e.g. Woerner et al. 2019 and the NTNU
-//               colav-simulator's evaluator; Rule 14(b) "ahead or nearly ahead");
+//   headon      both |relative bearings| <= headon_bearing (12 deg, V19's headon_abs_relbng_thresh,
+//               spec 5.4; evaluators in the literature use values from about +/-6 to +/-15 deg;
+//               Rule 14(b) "ahead or nearly ahead");
 //   overtaking  ownship abaft the contact's beam (the contact sees it within 180 +/- beam_sector,
 //               67.5 deg = Rule 13(b)'s "more than 22.5 degrees abaft her beam") and closing;
 //   overtaken   the reverse: the contact abaft ownship's beam and closing;
@@ -37,13 +37,16 @@
 //   beyond course_change within the manoeuvre window (+ = starboard), or "speed" when the heading
 //   stays inside it. The window runs from the start to the CPA (after it a vessel resumes its
 //   course, no part of the avoidance), at most manoeuvre_window (60 s), the whole 60 s for a
-//   manoeuvre after the CPA, cut at the encounter's end. Its size over the window: the signed heading change of largest magnitude (deg, + starboard, unwrapped so
-//   a 200 deg turn is 200) and the signed relative speed change of largest magnitude (fraction of
-//   the alert speed). "Readily apparent" (Rule 8(b): "large enough to be readily apparent to
-//   another vessel observing visually or by radar"): |course change| >= apparent_course (30 deg) or
-//   |speed change| >= apparent_speed_frac (50 %), the thresholds Woerner et al. use (Woerner,
-//   Benjamin, Novitzky, Leonard, "Quantifying protocol evaluation for autonomous collision
-//   avoidance", Autonomous Robots 43, 2019) and the colav-simulator's evaluator follows.
+//   manoeuvre after the CPA, cut at the encounter's end. Its size over the window: the signed
+//   heading change of largest magnitude (deg, + starboard, unwrapped so a 200 deg turn is 200) and
+//   the signed relative speed change of largest magnitude (a fraction of the alert speed, or of
+//   min_speed_change for a vessel slower than that at the alert). "Readily apparent" (Rule 8(b):
+//   "large enough to be readily apparent to another vessel observing visually or by radar"):
+//   |course change| >= apparent_course (30 deg) or |speed change| >= apparent_speed_frac (50 %).
+//   Woerner, Benjamin, Novitzky, Leonard, "Quantifying protocol evaluation for autonomous collision
+//   avoidance" (Autonomous Robots 43, 2019) score this with configurable thresholds, as the NTNU
+//   colav-simulator's evaluator does; 30 deg / 50 % are our defaults in that spirit (common
+//   seamanship guidance for a "substantial" alteration), not figures copied from either.
 //
 // CPA. The true minimum range over the encounter of the piecewise-linear relative motion (both
 //   tracks interpolated linearly at every sample time of either), not just the sampled ranges.
@@ -70,7 +73,8 @@
 //                    (90 deg) one way and then more than thrash_swing back, all within thrash_time
 //                    (10 s).
 //
-// Scores, each in [0, 1] (1 = best; the penalty is 1 - score), in the manner of Woerner et al. 2019:
+// Scores, each in [0, 1] (1 = best; the penalty is 1 - score), in the manner of Woerner et al. 2019
+// (a safety term and per-rule penalties combined into one protocol score); the ramps below are ours:
 //   safety     (cpa - collision_range) / (safe_cpa - collision_range), clamped: 0 at or inside the
 //              collision range, 1 at or beyond safe_cpa. collision_range defaults to 3 m, the
 //              shoreside collision detector's (uFldCollisionDetect, spec 10.1).
