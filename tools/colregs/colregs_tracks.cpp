@@ -22,13 +22,14 @@ struct Dropped {
 };
 
 // Feeds every intact event of a log to `on_event` and stops at the first damage (the samples before
-// it are kept, as every tool on tools/logs does). Returns false when the log cannot be read at all.
+// it are kept, as every tool on tools/logs does). Returns false when the log cannot be read at all;
+// `if_unreadable` then says what is done instead.
 template <class OnEvent>
-bool read_log(const fs::path& path, RunTracks& out, OnEvent on_event) {
+bool read_log(const fs::path& path, RunTracks& out, const std::string& if_unreadable, OnEvent on_event) {
   LogReader log(path);
   while (const lcm::LogEvent* ev = log.next()) on_event(*ev);
   if (!log.readable()) {
-    out.warnings.push_back(log.unreadable_reason());
+    out.warnings.push_back(log.unreadable_reason() + if_unreadable);
     return false;
   }
   if (log.damage()) out.warnings.push_back(log.damage_warning());
@@ -101,7 +102,7 @@ RunTracks read_run_tracks(const fs::path& run_dir) {
     std::map<std::string, std::vector<TrackPoint>> one{{name, {}}};
     const fs::path log = logs / (name + ".lcmlog");
     Dropped d;
-    read_log(log, out, [&](const lcm::LogEvent& ev) {
+    read_log(log, out, "; " + name + "'s track is taken from the shoreside's NODE_REPORTs", [&](const lcm::LogEvent& ev) {
       if (ev.channel == "NAV") add_sample<fhmsg::nav_t>(ev, one, d);
     });
     warn_dropped(log, "NAV", d, out);
@@ -114,7 +115,7 @@ RunTracks read_run_tracks(const fs::path& run_dir) {
   if (!from_reports.empty()) {
     const fs::path log = logs / "shoreside.lcmlog";
     Dropped d;
-    read_log(log, out, [&](const lcm::LogEvent& ev) {
+    read_log(log, out, "", [&](const lcm::LogEvent& ev) {
       if (ev.channel == "NODE_REPORT") add_sample<fhmsg::node_report_t>(ev, from_reports, d);
     });
     warn_dropped(log, "NODE_REPORT", d, out);

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 
 #include "geom/angles.hpp"
@@ -157,6 +158,15 @@ TEST(ColregsAnalysis, RunDirWithTheMissionsParameters) {
   const std::string csv = format_csv(a);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_EQ(csv.rfind("run,t_alert,ownship,contact,situation,role,", 0), 0u);
+  // b's row: no manoeuvre (empty), stand-on kept (1), no delay score (empty).
+  std::vector<std::string> fields;
+  std::stringstream row(csv.substr(csv.find('\n', csv.find('\n') + 1) + 1));
+  for (std::string f; std::getline(row, f, ',') && fields.size() < 30;) fields.push_back(f);
+  ASSERT_GE(fields.size(), 25u);
+  EXPECT_EQ(fields[2], "b");
+  EXPECT_EQ(fields[8], "");   // manoeuvre_t
+  EXPECT_EQ(fields[20], "1");  // stand_on_kept
+  EXPECT_EQ(fields[24], "");  // delay
 }
 
 TEST(ColregsAnalysis, AlertRangeOptionAndOwnshipFilter) {
