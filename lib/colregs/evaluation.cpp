@@ -402,10 +402,7 @@ EvalReport evaluate(const Tracks& tracks, const EvalParams& p) {
 
 EvalTotals tally(const std::vector<Encounter>& encounters) {
   EvalTotals t;
-  for (auto s : {Situation::safe, Situation::headon, Situation::overtaking, Situation::overtaken, Situation::crossing_giveway,
-                 Situation::crossing_standon}) {
-    t.by_situation[s] = 0;
-  }
+  for (auto s : kSituations) t.by_situation[s] = 0;
   for (const auto& e : encounters) {
     ++t.encounters;
     ++t.by_situation[e.situation];

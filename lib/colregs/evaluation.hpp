@@ -107,6 +107,9 @@ using TrackPoint = geom::TrackPoint;
 using Tracks = std::map<std::string, std::vector<TrackPoint>>;
 
 enum class Situation { safe, headon, overtaking, overtaken, crossing_giveway, crossing_standon };
+/// Every situation, in the enum's (and the reports') order.
+inline constexpr Situation kSituations[] = {Situation::safe,       Situation::headon,           Situation::overtaking,
+                                            Situation::overtaken,  Situation::crossing_giveway, Situation::crossing_standon};
 enum class Role { none, giveway, standon };
 enum class Side { none, starboard, port, speed };  // none: no manoeuvre
 enum class Pass { none, ahead, astern };
