@@ -257,13 +257,15 @@ Encounter evaluate_one(const std::string& own_name, const std::vector<TrackPoint
   e.collision = e.cpa <= p.collision_range;
 
   e.manoeuvre = find_manoeuvre(w, e.t_cpa, p);
-  if (e.manoeuvre && (e.situation == Situation::headon || e.situation == Situation::crossing_giveway)) {
+  // The side rules judge an avoiding manoeuvre: one that starts after the CPA resumes the course.
+  const bool avoiding = e.manoeuvre && e.manoeuvre->t <= e.t_cpa;
+  if (avoiding && (e.situation == Situation::headon || e.situation == Situation::crossing_giveway)) {
     e.starboard_first = e.manoeuvre->side != Side::port;
   }
   const bool rules_side = e.situation == Situation::headon || e.situation == Situation::crossing_giveway ||
                           e.situation == Situation::crossing_standon;
   e.port_turn_for_starboard_contact =
-      rules_side && e.manoeuvre && e.manoeuvre->side == Side::port && e.os_cn_rel_bng > 0 && e.os_cn_rel_bng < 180;
+      rules_side && avoiding && e.manoeuvre->side == Side::port && e.os_cn_rel_bng > 0 && e.os_cn_rel_bng < 180;
   const auto [lo, hi] = std::minmax_element(w.turned.begin(), w.turned.end());
   e.round_turn = *hi - *lo >= p.round_turn;
   e.thrash = find_thrash(w, p);

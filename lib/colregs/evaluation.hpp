@@ -59,7 +59,9 @@
 //
 // Flags.
 //   starboard_first  set where Rules 14/15/16 want a turn to starboard: head-on and crossing
-//                    give-way, with a manoeuvre: true when the first manoeuvre is to starboard or
+//                    give-way, with a manoeuvre that starts at or before the CPA (one after it
+//                    resumes the course and avoids nothing; port_turn_for_starboard_contact
+//                    likewise): true when the first manoeuvre is to starboard or
 //                    speed only (Rule 15/16 allow slowing; Rule 14 wants starboard, but a speed-only
 //                    move does not cross ahead). Overtaking may pass either side (Rule 13): unset.
 //   port_turn_for_starboard_contact  a turn to port as first manoeuvre with the contact on

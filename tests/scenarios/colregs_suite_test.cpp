@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "geom/angles.hpp"
+#include "colregs/evaluation.hpp"
+#include "colregs/params.hpp"
 #include "scenarios/support/colregs_suite.hpp"
 
 namespace forehand::scenario {
@@ -37,7 +39,9 @@ struct CaseResult {
   double goal_t = -1, overhead = 0;
   bool overtook = true;
   int thrash = 0;
-  double max_net_turn = 0;  // deg, the largest one-way heading change over any stretch
+  double first_range = 0;            // m to that target at the manoeuvre's start
+  std::string situations;            // per target, the evaluator's situation at its alert
+  double score = 0;                  // the evaluator's mean score over ownship's encounters
   bool pass = false;
   std::string why;
 };
@@ -64,19 +68,6 @@ int count_thrash(const std::vector<Sample>& s) {
   return n;
 }
 
-// The largest net heading change in one direction over any stretch of the track, deg (a round
-// turn is >= 360).
-double max_net_turn(const std::vector<Sample>& s) {
-  double cum = 0, lo = 0, hi = 0, best = 0;
-  for (size_t i = 1; i < s.size(); ++i) {
-    cum += geom::angle180(s[i].heading - s[i - 1].heading);
-    lo = std::min(lo, cum);
-    hi = std::max(hi, cum);
-    best = std::max({best, cum - lo, hi - cum});
-  }
-  return best;
-}
-
 constexpr double kAlertRange = 60;  // the thesis's pwt_outer_dist: where avoidance may begin
 // The one case that does not meet kMaxOverhead, and why: after giving way to the starboard
 // crosser, the non-cooperative port crosser runs 30-35 m off ownship's port quarter on a
@@ -88,31 +79,36 @@ double overhead_limit(const std::string& name, bool targets_avoid) {
 
 constexpr double kRiskCpa = 30;     // the thesis's max_util_cpa_dist: a closer CPA is a risk
 
-// Ownship's first alteration in [t0, t1] against its heading and speed at t0.
-void first_alteration(const std::vector<Sample>& own, double t0, double t1, CaseResult& out) {
-  const Sample* ref = nullptr;
-  for (const auto& s : own) {
-    if (s.t < t0) continue;
-    if (s.t > t1) return;
-    if (!ref) {
-      ref = &s;
-      continue;
-    }
-    const double dh = geom::angle180(s.heading - ref->heading);
-    if (std::fabs(dh) > kAlterDeg || s.speed < kAlterSpeed * ref->speed) {
-      out.first_side = std::fabs(dh) > kAlterDeg ? (dh > 0 ? "starboard" : "port") : "speed";
-      out.first_t = s.t;
-      for (const auto& w : own) {  // its size: the largest heading change within 60 s
-        if (w.t < s.t || w.t > s.t + 60) continue;
-        const double d = geom::angle180(w.heading - ref->heading);
-        if (std::fabs(d) > std::fabs(out.first_deg)) out.first_deg = d;
-      }
-      return;
-    }
-  }
+// The evaluator's settings for the suite: the thesis's AvdColregs ranges (alert at pwt_outer_dist,
+// "all clear" at max_util_cpa_dist), the suite's collision range (min_util_cpa_dist is its
+// failure line), and the stand-on vessel's act range (inextremis_range, resolved).
+colregs::EvalParams suite_eval_params() {
+  colregs::EvalParams p;
+  p.alert_range = kAlertRange;
+  p.safe_cpa = kRiskCpa;
+  p.collision_range = kMinUtilCpa;
+  colregs::ColregsParams avd;
+  avd.max_util_cpa_dist = AvoidParams{}.max_util_cpa_dist;
+  avd.pwt_outer_dist = AvoidParams{}.pwt_outer_dist;
+  p.in_extremis_range = avd.standon_act_range();
+  p.encounter_ownships = {"own"};
+  return p;
 }
 
-CaseResult judge(const SuiteCase& c, bool targets_avoid, const EncounterResult& r) {
+// Every vessel's track up to time `until` (ownship's goal: there the helm stops driving).
+colregs::Tracks eval_tracks(const std::vector<EncounterVessel>& vessels, const EncounterResult& r, double until) {
+  colregs::Tracks out;
+  for (size_t i = 0; i < vessels.size(); ++i) {
+    auto& t = out[vessels[i].name];
+    for (const auto& smp : r.tracks[i]) {
+      if (smp.t < until) t.push_back({smp.t, smp.pos.x(), smp.pos.y(), smp.heading, smp.speed});
+    }
+  }
+  return out;
+}
+
+CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<EncounterVessel>& vessels,
+                 const EncounterResult& r) {
   CaseResult out;
   out.name = c.name;
   out.variant = targets_avoid ? "all avoid" : "targets hold";
@@ -125,43 +121,6 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const EncounterResult& 
       if (i > 0 && !targets_avoid) continue;  // non-cooperative targets may meet each other
       const size_t n = std::min(r.tracks[i].size(), r.tracks[j].size());
       for (size_t k = 0; k < n; ++k) out.min_cpa = std::min(out.min_cpa, (r.tracks[i][k].pos - r.tracks[j][k].pos).norm());
-    }
-  }
-  // Per target: ownship's first alteration after the target's alert. The earliest alert that
-  // carries a starboard-first duty is the one reported.
-  for (size_t i = 0; i < c.targets.size(); ++i) {
-    const auto& t = r.tracks[i + 1];
-    double alert = -1;
-    for (size_t k = 0; k < std::min(own.size(), t.size()) && alert < 0; ++k) {
-      if ((own[k].pos - t[k].pos).norm() <= kAlertRange) alert = own[k].t;
-    }
-    if (alert < 0) continue;
-    // Up to the closest approach: a turn after it resumes the course, it avoids nothing.
-    double closest = std::numeric_limits<double>::infinity(), t_cpa = alert;
-    for (size_t k = 0; k < std::min(own.size(), t.size()); ++k) {
-      const double d = (own[k].pos - t[k].pos).norm();
-      if (d < closest) {
-        closest = d;
-        t_cpa = own[k].t;
-      }
-    }
-    CaseResult f;
-    first_alteration(own, alert, t_cpa, f);
-    // A duty only when there is a risk of collision at the alert: both holding course and speed
-    // would pass within max_util_cpa_dist (30 m). A target alerted while ownship resumes its
-    // course after another one, already set to pass clear, puts no turn off limits.
-    size_t ka = 0;
-    while (ka + 1 < own.size() && own[ka].t < alert) ++ka;
-    const geom::Vec2 dp = t[ka].pos - own[ka].pos;
-    const geom::Vec2 dv = geom::velocity(t[ka].heading, t[ka].speed) - geom::velocity(own[ka].heading, own[ka].speed);
-    const double tc = dv.squaredNorm() > 0 ? std::max(0.0, -dp.dot(dv) / dv.squaredNorm()) : 0.0;
-    const bool risk = (dp + dv * tc).norm() < kRiskCpa;
-    const bool duty = risk && starboard_first_required(c.targets[i].role);
-    if (duty && f.first_side == "port") why.push_back("port alteration for " + std::string(i == 0 ? "tgt1" : i == 1 ? "tgt2" : "tgt3"));
-    if (out.first_t < 0 || (duty && f.first_t >= 0 && f.first_t < out.first_t)) {
-      out.first_side = f.first_side;
-      out.first_t = f.first_t;
-      out.first_deg = f.first_deg;
     }
   }
   // Goal, path overhead, and overtaking completed (ahead of every target it overtook).
@@ -189,30 +148,70 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const EncounterResult& 
     under_way.push_back(smp);
   }
   out.thrash = count_thrash(under_way);
-  out.max_net_turn = max_net_turn(under_way);
+  // Through the evaluator (lib/colregs/evaluation.hpp): per target, the situation at its alert,
+  // ownship's first manoeuvre and the rule flags.
+  const colregs::EvalReport rep = colregs::evaluate(eval_tracks(vessels, r, out.goal ? out.goal_t : kDuration),
+                                                    suite_eval_params());
+  out.score = rep.totals.mean_score;
+  const colregs::Encounter* shown = nullptr;  // the first encounter that wants starboard, else the first
+  for (const auto& e : rep.encounters) {
+    out.situations += (out.situations.empty() ? "" : ", ") + e.contact + " " + std::string(colregs::to_string(e.situation));
+    if (e.starboard_first && !*e.starboard_first) why.push_back("first alteration to port for " + e.contact);
+    // With one target, a manoeuvre before the act range breaks Rule 17(a)(i). With several, an
+    // earlier manoeuvre may serve another target's obligation, which the evaluator cannot tell.
+    if (c.targets.size() == 1 && e.stand_on_kept && !*e.stand_on_kept) {
+      why.push_back("stand-on acted early for " + e.contact);
+    }
+    if (e.round_turn) why.push_back("round turn with " + e.contact);
+    if (!shown || (e.starboard_first && !shown->starboard_first)) shown = &e;
+  }
+  if (shown && shown->manoeuvre) {
+    const auto& m = *shown->manoeuvre;
+    out.first_side = std::string(colregs::to_string(m.side));
+    out.first_t = m.t;
+    out.first_deg = m.course_change;
+    out.first_range = m.range;
+  }
 
   if (out.min_cpa < kMinUtilCpa) why.push_back("CPA below min_util_cpa_dist");
   if (!out.goal) why.push_back("goal not reached");
   if (out.goal && out.overhead >= overhead_limit(c.name, targets_avoid)) why.push_back("path overhead too large");
   if (!out.overtook) why.push_back("overtaking not completed");
   if (out.thrash > 0) why.push_back("decision thrashing");
-  if (out.max_net_turn >= 360) why.push_back("round turn");
   out.pass = why.empty();
   for (const auto& w : why) out.why += (out.why.empty() ? "" : "; ") + w;
   return out;
 }
 
 std::string row(const CaseResult& r) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %s | %.1f | %s %+.0f%s | %s | %s | %d | %.0f | %s |", r.name.c_str(),
-                r.variant.c_str(), r.min_cpa, r.first_side.c_str(), r.first_deg,
-                r.first_t >= 0 ? (" @" + std::to_string(static_cast<int>(r.first_t)) + "s").c_str() : "",
-                r.goal ? (std::to_string(static_cast<int>(std::lround(r.overhead * 1000)) / 10.0).substr(0, 4) + "%").c_str()
-                       : "no",
-                r.overtook ? "yes" : "NO", r.thrash, r.max_net_turn,
-                r.pass ? (r.overhead >= kMaxOverhead ? "pass (overhead over 15 %, limit 20 %: see overhead_limit)" : "pass")
-                       : r.why.c_str());
-  return buf;
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os << "| " << r.name << " | " << r.variant << " | " << r.situations << " | ";
+  os.precision(1);
+  os << r.min_cpa << " | ";
+  if (r.first_t >= 0) {
+    os.precision(0);
+    os << r.first_side << " " << std::showpos << r.first_deg << std::noshowpos << " deg at " << r.first_range << " m";
+  } else {
+    os << "none";
+  }
+  os << " | ";
+  if (r.goal) {
+    os.precision(1);
+    os << 100 * r.overhead << " %";
+  } else {
+    os << "not reached";
+  }
+  os << " | " << (r.overtook ? "yes" : "NO") << " | " << r.thrash << " | ";
+  os.precision(2);
+  os << r.score << " | ";
+  if (r.pass) {
+    os << (r.goal && r.overhead >= kMaxOverhead ? "pass (overhead limit 20 %, see overhead_limit)" : "pass");
+  } else {
+    os << r.why;
+  }
+  os << " |";
+  return os.str();
 }
 
 std::vector<CaseResult>& results() {
@@ -225,8 +224,9 @@ class ColregsSuite : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 TEST_P(ColregsSuite, RuleTrueSafeAndEfficient) {
   const auto [index, targets_avoid] = GetParam();
   const SuiteCase& c = suite_cases()[static_cast<size_t>(index)];
-  const EncounterResult r = run_encounter(suite_vessels(c, targets_avoid), kDuration);
-  const CaseResult res = judge(c, targets_avoid, r);
+  const std::vector<EncounterVessel> vessels = suite_vessels(c, targets_avoid);
+  const EncounterResult r = run_encounter(vessels, kDuration);
+  const CaseResult res = judge(c, targets_avoid, vessels, r);
   if (const char* dump = std::getenv("FOREHAND_SUITE_DUMP"); dump && c.name == dump) {
     for (size_t k = 0; k < r.tracks[0].size(); k += 4) {
       const auto& o = r.tracks[0][k];
@@ -295,8 +295,9 @@ class SuiteTableWriter : public ::testing::Environment {
     const char* path = std::getenv("FOREHAND_SUITE_TABLE");
     if (!path || results().empty()) return;
     std::ofstream f(path);
-    f << "| case | targets | min CPA m | first alteration | overhead | overtook | thrash | max turn deg | result |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+    f << "| case | targets | situations at alert | min CPA m | first manoeuvre | path overhead | overtook | "
+         "thrash | score | result |\n"
+      << "|---|---|---|---:|---|---:|---|---:|---:|---|\n";
     int pass = 0;
     for (const auto& r : results()) {
       f << row(r) << "\n";

@@ -26,9 +26,6 @@ enum class Role {
   overtaken,   // Rules 13/17: the target overtakes ownship; hold course and speed
 };
 
-/// True where the rules require ownship's first alteration after the target's alert to be to
-/// starboard or by speed alone (head-on and give-way crossing).
-inline bool starboard_first_required(Role r) { return r == Role::headon || r == Role::giveway; }
 
 /// One target: its course (deg) and speed (m/s), and where and when it would meet ownship's
 /// unaltered track (ownship is at (0, 2 t - 200) at time t).

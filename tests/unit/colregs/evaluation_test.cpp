@@ -176,6 +176,25 @@ TEST(ColregsEvalSituation, CrossingGiveWayStarboardTurnPassesAstern) {
   EXPECT_EQ(e.pass, Pass::astern);
 }
 
+TEST(ColregsEvalSituation, ATurnAfterTheCpaIsNoAvoidingManoeuvre) {
+  // Give-way ownship slows to 1 m/s at t 32 and lets the contact cross ahead; after the closest
+  // approach it turns to port to resume its line. The slowing is the first manoeuvre (speed only);
+  // a variant that holds course and speed until after the CPA and only then turns to port has no
+  // avoiding manoeuvre: the side rules say nothing about it.
+  const auto slowed = only(evaluate(crossing({{32, 0, 2}, {70, 0, 1}, {100, 330, 2}}), own_only()), "os");
+  ASSERT_TRUE(slowed.manoeuvre);
+  EXPECT_EQ(slowed.manoeuvre->side, Side::speed);
+  EXPECT_EQ(slowed.starboard_first, true);
+
+  const Tracks late{{"os", sail(0, -40, {{75, 0, 2}, {100, 300, 2}})}, {"cn", sail(100, 100, {{100, 270, 2}})}};
+  const auto e = only(evaluate(late, own_only()), "os");
+  ASSERT_EQ(e.situation, Situation::crossing_giveway);
+  ASSERT_TRUE(e.manoeuvre);
+  ASSERT_GT(e.manoeuvre->t, e.t_cpa);
+  EXPECT_FALSE(e.starboard_first.has_value());
+  EXPECT_FALSE(e.port_turn_for_starboard_contact);
+}
+
 TEST(ColregsEvalSituation, CrossingStandOnHeldAndBroken) {
   // Mirror of the crossing: the contact comes from the west on ownship's port bow.
   const Tracks held{{"os", sail(0, 0, {{100, 0, 2}})}, {"cn", sail(-100, 100, {{100, 90, 2}})}};
