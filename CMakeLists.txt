@@ -28,6 +28,11 @@ add_subdirectory(lib)
 add_subdirectory(vehicles)
 add_subdirectory(shoreside)
 add_subdirectory(tools)
+# What `forehand run` and `forehand launch` need and nothing else (no tests, no benchmarks):
+# scripts/demo.sh builds only this, so a fresh clone reaches the demo in minutes.
+add_custom_target(apps)
+add_dependencies(apps forehand forehand-sim forehand-pid forehand-helm forehand-density forehand-bridge
+                 forehand-shore-bridge forehand-comms forehand-collisions)
 
 include(CTest)
 if(BUILD_TESTING)

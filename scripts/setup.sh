@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what Forehand needs from Debian's packages and builds it. Idempotent: a second run
 # installs nothing and rebuilds only what changed.
-#   scripts/setup.sh            install + build into build/
+#   scripts/setup.sh            install + build everything into build/
+#   scripts/setup.sh apps       install + build only these CMake targets (the demo: forehand and its apps)
 #   FOREHAND_WERROR=ON scripts/setup.sh   (CI) warnings are errors
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -33,4 +34,8 @@ if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
 fi
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOREHAND_WERROR="${FOREHAND_WERROR:-OFF}" >/dev/null
-cmake --build build -j2
+# With targets, only those: a full build (every test and benchmark) takes over 30 minutes on a
+# loaded 2-core machine, the demo's targets a fraction of that.
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build build -j2 "${targets[@]}"
