@@ -2,17 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "mission/number_text.hpp"
 
 namespace forehand::mission {
-
-namespace {
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-}  // namespace
 
 bool Limits::contains(double v) const {
   if (std::isnan(v)) return false;
@@ -25,10 +18,10 @@ std::string Limits::describe() const {
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
   if (has_lo && has_hi) {
-    return std::string("a number in ") + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+    return std::string("a number in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + (hi_open ? ")" : "]");
   }
-  if (has_lo) return std::string("a number ") + (lo_open ? "> " : ">= ") + num(lo);
-  if (has_hi) return std::string("a number ") + (hi_open ? "< " : "<= ") + num(hi);
+  if (has_lo) return std::string("a number ") + (lo_open ? "> " : ">= ") + format_number(lo);
+  if (has_hi) return std::string("a number ") + (hi_open ? "< " : "<= ") + format_number(hi);
   return "a number";
 }
 

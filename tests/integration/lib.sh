@@ -19,3 +19,24 @@ in_own_netns() {
 json() {  # json FILE EXPR  -> prints the value of a python expression over the document j
   python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print($2)" "$1"
 }
+
+# wait_until SECONDS WHAT CMD...: runs CMD every 0.1 s until it succeeds; fails the test naming
+# WHAT when SECONDS pass first. Integration scripts wait for conditions, never for fixed times.
+wait_until() {
+  local seconds=$1 what=$2; shift 2
+  local deadline=$((SECONDS + seconds))
+  until "$@"; do
+    [ "$SECONDS" -lt "$deadline" ] || fail "not within ${seconds} s: $what"
+    sleep 0.1
+  done
+}
+
+# alive PID: the process runs (a zombie, exited but not yet reaped, does not count).
+alive() {
+  [ -r "/proc/$1/stat" ] || return 1
+  local state
+  state=$(sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f1) || return 1
+  [ -n "$state" ] && [ "$state" != Z ] && [ "$state" != X ]
+}
+all_alive() { for p in "$@"; do alive "$p" || return 1; done; }
+none_alive() { for p in "$@"; do ! alive "$p" || return 1; done; }

@@ -1,5 +1,6 @@
 // forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop,
-// status, encounters, replay, batch.
+// status, stop, encounters, replay, batch.
+#include <algorithm>
 #include <iostream>
 
 #include "host/allocator.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
       "  forehand launch missions/alpha.yaml --warp 10          # real processes over LCM udpm\n"
       "  forehand deploy --vessel all missions/alpha.yaml       # command a launched mission\n"
       "  forehand status missions/fleet/five.yaml --watch       # every vessel and app of a launched mission\n"
+      "  forehand stop missions/fleet/five.yaml                 # end a launch (or: forehand stop RUN_DIR)\n"
       "  forehand encounters runs/alpha1                        # encounter report of a run (like alogcd)\n"
       "  forehand replay runs/alpha1 -o alpha1.html             # self-contained HTML replay of a run\n"
       "  forehand batch missions/experiments/batch6.yaml -j 2   # an experiment's runs, with statistics\n"
@@ -27,6 +29,16 @@ int main(int argc, char** argv) {
   forehand::cli::add_encounters(app, exit_code);
   forehand::cli::add_replay(app, exit_code);
   forehand::cli::add_batch(app, exit_code);
+  forehand::cli::add_stop(app, exit_code);
+  // CLI11 would say only that an argument was not expected; name the subcommand and the choices.
+  const auto subcommands = app.get_subcommands({});
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(subcommands.begin(), subcommands.end(), [&](const CLI::App* sub) { return sub->check_name(argv[1]); })) {
+    std::cerr << "forehand: '" << argv[1] << "' is not a forehand subcommand; allowed:";
+    for (const auto* sub : subcommands) std::cerr << " " << sub->get_name();
+    std::cerr << " (see forehand --help)\n";
+    return forehand::cli::kUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "tools/launcher/launch.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +15,8 @@
 
 #include "clock/clock.hpp"
 #include "host/process_host.hpp"
+#include "tools/launcher/proc.hpp"
+#include "tools/launcher/stop.hpp"
 #include "tools/summary/summary.hpp"
 #include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
@@ -23,6 +26,9 @@ namespace forehand::tools {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Wall seconds after the mission's end at which an app ends by itself (see the --duration it gets).
+constexpr double kAppDeadlineWallS = 5.0;
 
 struct Child {
   std::string group;  // vessel name, or "loggers"
@@ -35,23 +41,17 @@ struct Child {
   std::vector<std::string> argv;
 };
 
-// The kernel's high-water mark of a process's resident memory, in KiB; -1 when unknown.
-long peak_rss_kb(pid_t pid) {
-  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/status").c_str(), "r");
-  if (!f) return -1;
-  char line[256];
-  long kb = -1;
-  while (std::fgets(line, sizeof line, f))
-    if (std::sscanf(line, "VmHWM: %ld kB", &kb) == 1) break;
-  std::fclose(f);
-  return kb;
-}
-
 // Starts argv with stdout and stderr to `output`, in process group `pgid` (0 = a new group).
+// The child gets SIGTERM when the launcher dies, however it dies (kill -9 included), so no app
+// or logger outlives its launch.
 pid_t spawn(const std::vector<std::string>& argv, const fs::path& output, pid_t pgid) {
+  const pid_t launcher = getpid();
   const pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    // A launcher that died between fork() and prctl() sends no signal: check it is still there.
+    if (getppid() != launcher) _exit(1);
     setpgid(0, pgid);
     const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
@@ -160,13 +160,17 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   std::snprintf(wall0_text, sizeof wall0_text, "%.6f", wall0);
   char warp_text[32];
   std::snprintf(warp_text, sizeof warp_text, "%g", m.warp);
+  // Each app also ends by itself a little after the mission's end (5 s of wall time later, after
+  // the launcher's own stop), in case the launcher is stopped or hung rather than dead.
+  char deadline_text[32];
+  std::snprintf(deadline_text, sizeof deadline_text, "%.3f", m.duration + kAppDeadlineWallS * m.warp);
   // One process group per vessel and one for the shoreside, so each can be signalled whole.
   auto start_group = [&](const std::string& group_name, const std::vector<const app::AppInfo*>& apps) {
     pid_t group = 0;
     for (const auto* info : apps) {
       Child c{group_name, info->kind, -1, true, 0, dir.apps() / (group_name + "_" + info->kind + ".log"), -1, {}};
       std::vector<std::string> argv{(opt.bin_dir / ("forehand-" + info->kind)).string(), mission_path.string(),
-                                    "--warp", warp_text, "--wall0", wall0_text};
+                                    "--warp", warp_text, "--wall0", wall0_text, "--duration", deadline_text};
       if (!info->shoreside) argv.insert(argv.end(), {"--vessel", group_name});
       c.pid = spawn(argv, c.output, group);
       c.argv = argv;
@@ -180,10 +184,21 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
     if (wanted(v.name)) start_group(v.name, vehicles::vessel_apps(m, v));
   // launch.json: the shared clock and every process, so a group or an app can be restarted by
   // hand against the running mission (e.g. on another machine, or after a crash).
-  nlohmann::json info = {{"wall0", wall0}, {"warp", m.warp}, {"mission", mission_path.string()}, {"processes", nlohmann::json::array()}};
-  for (const auto& c : children)
-    info["processes"].push_back({{"group", c.group}, {"app", c.app}, {"pid", c.pid}, {"argv", c.argv}});
+  // The launcher's and each process's pid with its start time let `forehand stop` end exactly
+  // these processes, never a later process that got a reused pid.
+  nlohmann::json info = {{"wall0", wall0},
+                         {"warp", m.warp},
+                         {"mission", mission_path.string()},
+                         {"mission_id", m.id},
+                         {"shoreside_port", m.shoreside_port},
+                         {"launcher", {{"pid", getpid()}, {"start_ticks", process_start_ticks(getpid())}}},
+                         {"processes", nlohmann::json::array()}};
+  for (const auto& c : children) {
+    info["processes"].push_back({{"group", c.group}, {"app", c.app}, {"pid", c.pid},
+                                 {"start_ticks", process_start_ticks(c.pid)}, {"argv", c.argv}});
+  }
   write_file_atomically(dir.root / "launch.json", info.dump(2) + "\n");
+  const LaunchRegistration registration(dir.root);  // `forehand stop MISSION` finds the launch by it
   if (!opt.quiet) {
     std::cerr << "forehand launch: " << m.vessels.size() << " vessel group(s), " << children.size()
               << " processes, warp " << m.warp << ", run directory " << dir.root.string() << "\n";
