@@ -6,6 +6,7 @@
 
 #include "clock/clock.hpp"
 #include "host/allocator.hpp"
+#include "host/cli_checks.hpp"
 #include "host/process_host.hpp"
 #include "mission/mission.hpp"
 
@@ -39,9 +40,9 @@ int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory&
   bool example = false, interface = false;
   cli.add_option("mission", mission_file, "mission file (YAML)");
   cli.add_option("--vessel", vessel, "the vessel (community) this app serves");
-  cli.add_option("--warp", warp, "time warp (default: the mission's warp)")->check(CLI::PositiveNumber);
-  cli.add_option("--wall0", wall0, "wall-clock epoch seconds of mission time 0 (default: now)");
-  cli.add_option("--duration", duration, "stop at this mission time, seconds")->check(CLI::PositiveNumber);
+  cli.add_option("--warp", warp, "time warp (default: the mission's warp)")->check(number_in(mission::Limits{0, 1000, true, false}));
+  cli.add_option("--wall0", wall0, "wall-clock epoch seconds of mission time 0 (default: now)")->check(number_in(mission::Limits::above(0)));
+  cli.add_option("--duration", duration, "stop at this mission time, seconds")->check(number_in(mission::Limits::above(0)));
   cli.add_flag("--example", example, "print a valid configuration block and exit");
   cli.add_flag("--interface", interface, "print the channels in and out with sample values and exit");
   try {

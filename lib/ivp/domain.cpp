@@ -3,12 +3,22 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ivp/domain_limits.hpp"
+#include "mission/number_text.hpp"
+
 namespace forehand::ivp {
 
 Axis Axis::from_step(const std::string& name, double low, double high, double step) {
   if (!(step > 0)) throw std::invalid_argument(name + ": step must be > 0");
   if (!(high >= low)) throw std::invalid_argument(name + ": high must be >= low");
   const double intervals = (high - low) / step;
+  // Checked in double, before any conversion to int can overflow.
+  if (!(intervals + 1 <= kMaxAxisPoints)) {
+    throw std::invalid_argument(name + ": step " + mission::format_number(step) + " gives " +
+                                mission::format_number(std::floor(intervals) + 1) + " points from " +
+                                mission::format_number(low) + " to " + mission::format_number(high) + "; at most " +
+                                std::to_string(kMaxAxisPoints) + " points are allowed (use a larger step)");
+  }
   const double rounded = std::round(intervals);
   if (std::fabs(intervals - rounded) > 1e-9 * std::max(1.0, intervals)) {
     throw std::invalid_argument(name + ": step must divide high - low exactly");
@@ -20,6 +30,16 @@ int Axis::nearest(double v) const {
   if (n <= 1) return 0;
   const int i = static_cast<int>(std::lround((v - low) / delta()));
   return i < 0 ? 0 : (i >= n ? n - 1 : i);
+}
+
+Domain domain_of(const Axis& course, const Axis& speed) {
+  const long long cells = static_cast<long long>(course.n) * speed.n;
+  if (cells > kMaxDomainCells) {
+    throw std::invalid_argument("course x speed: " + std::to_string(course.n) + " x " + std::to_string(speed.n) + " = " +
+                                std::to_string(cells) + " cells; at most " + std::to_string(kMaxDomainCells) +
+                                " are allowed (use larger steps)");
+  }
+  return Domain{course, speed};
 }
 
 }  // namespace forehand::ivp

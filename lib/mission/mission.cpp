@@ -1,9 +1,10 @@
 #include "mission/mission.hpp"
 
+#include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
+
+#include "mission/yaml_load.hpp"
 
 namespace forehand::mission {
 
@@ -22,6 +23,24 @@ bool valid_name(const std::string& s) {
   return s != "all" && s != "shoreside";
 }
 
+// A dotted IPv4 address in 224.0.0.0/4, each part 0-255 in plain decimal. Checked here, at
+// load: LCM would only fail later, and the launcher's preflight took the failure for a missing
+// multicast route.
+bool valid_multicast_group(const std::string& s) {
+  int parts[4] = {0, 0, 0, 0};
+  size_t i = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (k && (i >= s.size() || s[i++] != '.')) return false;
+    size_t digits = 0;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])) && digits < 4) {
+      parts[k] = parts[k] * 10 + (s[i++] - '0');
+      ++digits;
+    }
+    if (digits == 0 || digits > 3 || parts[k] > 255) return false;
+  }
+  return i == s.size() && parts[0] >= 224 && parts[0] <= 239;
+}
+
 Mission from_node(const YAML::Node& root, const std::string& file) {
   Mission m;
   m.file = file;
@@ -33,6 +52,10 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
   YamlReader top(root, file, "");
   visit(top, m);
   if (m.id.empty()) m.id = m.name;
+  if (!valid_multicast_group(m.multicast_group)) {
+    top.fail(root["multicast_group"], "multicast_group", "'" + m.multicast_group + "' is not an IPv4 multicast address",
+             "a dotted address in 224.0.0.0 - 239.255.255.255, e.g. 239.255.76.67");
+  }
   const YAML::Node vessels = top.child("vessels");
   top.child("shoreside");  // claimed here, read by the shoreside apps
   top.finish();
@@ -75,23 +98,9 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
 
 }  // namespace
 
-Mission parse_mission(const std::string& yaml_text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
-  return from_node(root, file);
-}
+Mission parse_mission(const std::string& yaml_text, const std::string& file) { return from_node(parse_yaml(yaml_text, file), file); }
 
-Mission load_mission(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read the mission file (missing or unreadable)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_mission(ss.str(), path);
-}
+Mission load_mission(const std::string& path) { return parse_mission(read_yaml_text(path, "mission file"), path); }
 
 VesselSpec shoreside_spec(const Mission& m) {
   VesselSpec s;

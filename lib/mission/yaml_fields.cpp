@@ -4,6 +4,9 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <string_view>
+
+#include "mission/number_text.hpp"
 
 namespace forehand::mission {
 
@@ -18,7 +21,7 @@ bool parse_double(const YAML::Node& n, double& out) {
   } catch (const YAML::Exception&) {
     return false;
   }
-  return true;
+  return std::isfinite(out);  // YAML's .nan and .inf are numbers to yaml-cpp, never to a mission
 }
 
 bool parse_point(const YAML::Node& n, geom::Vec2& out) {
@@ -37,7 +40,7 @@ bool parse_point(const YAML::Node& n, geom::Vec2& out) {
   return false;
 }
 
-// "x1,y1:x2,y2" (MOOS seglist) into points.
+// "x1,y1:x2,y2" (MOOS seglist) into points; every number must be the whole of its field.
 bool parse_seglist(const std::string& s, std::vector<geom::Vec2>& out) {
   std::vector<geom::Vec2> pts;
   std::stringstream ss(s);
@@ -45,31 +48,15 @@ bool parse_seglist(const std::string& s, std::vector<geom::Vec2>& out) {
   while (std::getline(ss, pair, ':')) {
     const auto comma = pair.find(',');
     if (comma == std::string::npos) return false;
-    try {
-      size_t used = 0;
-      const double x = std::stod(pair.substr(0, comma), &used);
-      const double y = std::stod(pair.substr(comma + 1));
-      pts.emplace_back(x, y);
-    } catch (const std::exception&) {
-      return false;
-    }
+    const std::string_view p(pair);
+    const auto x = parse_number(p.substr(0, comma));
+    const auto y = parse_number(p.substr(comma + 1));
+    if (!x || !y || !std::isfinite(*x) || !std::isfinite(*y)) return false;  // std::stod took "60abc" as 60
+    pts.emplace_back(*x, *y);
   }
   if (pts.empty()) return false;
   out = std::move(pts);
   return true;
-}
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-// "a number >= 0" -> "a whole number >= 0", for int fields.
-std::string whole(const Limits& lim) {
-  const std::string d = lim.describe();
-  const std::string prefix = "a number";
-  return d.rfind(prefix, 0) == 0 ? "a whole number" + d.substr(prefix.size()) : "a whole number, " + d;
 }
 
 }  // namespace
@@ -108,7 +95,7 @@ void YamlReader::operator()(const char* key, double& v, const char*, Limits lim)
   if (!n) return;
   double x = 0;
   if (!parse_double(n, x) || !std::isfinite(x)) fail(n, key, "'" + scalar_text(n) + "' is not a number", lim.describe());
-  if (!lim.contains(x)) fail(n, key, fmt(x) + " is out of range", lim.describe());
+  if (!lim.contains(x)) fail(n, key, format_number(x) + " is out of range", lim.describe());
   v = x;
 }
 
@@ -117,12 +104,12 @@ void YamlReader::operator()(const char* key, int& v, const char*, Limits lim) {
   if (!n) return;
   double x = 0;
   if (!parse_double(n, x) || !std::isfinite(x) || x != std::floor(x)) {
-    fail(n, key, "'" + scalar_text(n) + "' is not a whole number", whole(lim));
+    fail(n, key, "'" + scalar_text(n) + "' is not a whole number", describe_whole(lim));
   }
   // The whole int range: run seeds of forehand batch go up to 2^31 - 1.
   const bool fits = x >= static_cast<double>(std::numeric_limits<int>::min()) && x <= static_cast<double>(std::numeric_limits<int>::max());
-  if (!fits) fail(n, key, scalar_text(n) + " is out of range", whole(lim) + " (a 32-bit int)");
-  if (!lim.contains(x)) fail(n, key, fmt(x) + " is out of range", whole(lim));
+  if (!fits) fail(n, key, scalar_text(n) + " is out of range", describe_whole(lim) + " (a 32-bit int)");
+  if (!lim.contains(x)) fail(n, key, format_number(x) + " is out of range", describe_whole(lim));
   v = static_cast<int>(x);
 }
 
@@ -186,7 +173,7 @@ void YamlReader::operator()(const char* key, std::vector<double>& v, const char*
   for (const auto& item : n) {
     double x = 0;
     if (!parse_double(item, x) || !std::isfinite(x)) fail(item, key, "'" + scalar_text(item) + "' is not a number", lim.describe());
-    if (!lim.contains(x)) fail(item, key, fmt(x) + " is out of range", lim.describe());
+    if (!lim.contains(x)) fail(item, key, format_number(x) + " is out of range", lim.describe());
     out.push_back(x);
   }
   v = std::move(out);
@@ -231,10 +218,10 @@ void ExamplePrinter::line(const char* key, const std::string& value, const std::
 }
 
 void ExamplePrinter::operator()(const char* key, double v, const char* doc, Limits lim) {
-  line(key, fmt(v), std::string(doc) + " (" + lim.describe() + ")");
+  line(key, format_number(v), std::string(doc) + " (" + lim.describe() + ")");
 }
 void ExamplePrinter::operator()(const char* key, int v, const char* doc, Limits lim) {
-  line(key, std::to_string(v), std::string(doc) + " (" + whole(lim) + ")");
+  line(key, std::to_string(v), std::string(doc) + " (" + describe_whole(lim) + ")");
 }
 void ExamplePrinter::operator()(const char* key, bool v, const char* doc) {
   line(key, v ? "true" : "false", doc);
@@ -246,16 +233,16 @@ void ExamplePrinter::operator()(const char* key, const std::string& v, const cha
   line(key, v.empty() ? "\"\"" : v, std::string(doc) + " (" + c.describe() + ")");
 }
 void ExamplePrinter::operator()(const char* key, const geom::Vec2& v, const char* doc) {
-  std::string s = "[";  // built step by step: GCC 12's -Wrestrict misfires on "[" + fmt(...) here
-  s += fmt(v.x());
+  std::string s = "[";  // built step by step: GCC 12's -Wrestrict misfires on "[" + format_number(...) here
+  s += format_number(v.x());
   s += ", ";
-  s += fmt(v.y());
+  s += format_number(v.y());
   s += "]";
   line(key, s, doc);
 }
 void ExamplePrinter::operator()(const char* key, const std::vector<geom::Vec2>& v, const char* doc) {
   std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", [" : "[") + fmt(v[i].x()) + ", " + fmt(v[i].y()) + "]";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", [" : "[") + format_number(v[i].x()) + ", " + format_number(v[i].y()) + "]";
   line(key, s + "]", doc);
 }
 
@@ -263,7 +250,7 @@ void ExamplePrinter::operator()(const char* key, const std::vector<double>& v, c
   std::string s = "[";
   for (size_t i = 0; i < v.size(); ++i) {
     if (i) s += ", ";
-    s += fmt(v[i]);
+    s += format_number(v[i]);
   }
   line(key, s + "]", std::string(doc) + " (each " + lim.describe() + ")");
 }

@@ -4,10 +4,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "mission/yaml_load.hpp"
 #include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
 
@@ -139,24 +138,10 @@ std::string resolve(const std::string& experiment_file, const std::string& missi
   return p.is_absolute() ? mission : (fs::path(experiment_file).parent_path() / p).lexically_normal().string();
 }
 
-std::string read_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read the " + what + " (missing or unreadable)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 Experiment load_experiment(const std::string& path) {
-  const std::string text = read_text(path, "experiment file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = mission::load_yaml_file(path, "experiment file");
   Experiment e;
   e.file = path;
   e.name = fs::path(path).stem().string();
@@ -223,13 +208,7 @@ std::vector<PlannedRun> plan_runs(const Experiment& e, std::optional<int> max_ru
   std::vector<PlannedRun> runs;
   for (const auto& g : e.groups) {
     const std::string base_file = g.mission.empty() ? e.mission : g.mission;
-    const std::string base_text = read_text(base_file, "base mission of " + e.file + " group " + g.name);
-    YAML::Node base;
-    try {
-      base = YAML::Load(base_text);
-    } catch (const YAML::ParserException& ex) {
-      throw ConfigError(base_file + ":" + std::to_string(ex.mark.line + 1) + ": YAML syntax error: " + ex.msg);
-    }
+    const YAML::Node base = mission::load_yaml_file(base_file, "base mission of " + e.file + " group " + g.name);
     if (!base.IsMap()) throw ConfigError(base_file + ": a mission file must be a mapping");
     const int n = max_runs ? std::min(*max_runs, g.runs) : g.runs;
     for (int i = 0; i < n; ++i) {

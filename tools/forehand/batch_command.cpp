@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "host/cli_checks.hpp"
 #include "tools/batch/batch_runner.hpp"
 #include "tools/forehand/commands.hpp"
 
@@ -20,8 +21,8 @@ void add_batch(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<BatchArgs>();
   CLI::App* sub = app.add_subcommand("batch", "run every run of an experiment on the in-process host, with statistics");
   sub->add_option("experiment", a->experiment, "experiment file (YAML; see missions/experiments/README.md)")->required();
-  sub->add_option("--runs", a->runs, "at most this many runs per group (default: the experiment's)")->check(CLI::PositiveNumber);
-  sub->add_option("-j,--jobs", a->jobs, "runs in parallel, each in its own process")->check(CLI::Range(1, 256));
+  sub->add_option("--runs", a->runs, "at most this many runs per group (default: the experiment's)")->check(host::whole_number_in(mission::Limits::between(1, 1000000)));
+  sub->add_option("-j,--jobs", a->jobs, "runs in parallel, each in its own process")->check(host::whole_number_in(mission::Limits::between(1, 256)));
   sub->add_option("--out", a->out, "output folder (default: batches/<experiment>); rerun with the same one to resume");
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
   sub->add_flag("--drop-logs", a->drop_logs,

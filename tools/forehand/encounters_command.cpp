@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "host/cli_checks.hpp"
 #include "tools/encounters/encounter_analysis.hpp"
 #include "tools/encounters/encounter_report.hpp"
 #include "tools/forehand/commands.hpp"
@@ -32,14 +33,6 @@ std::optional<tools::encounters::Ranges> ranges_of(const EncountersArgs& a, std:
   if (!missing.empty()) {
     error = "recomputing needs all three ranges: missing " + missing;
     return std::nullopt;
-  }
-  for (const auto& [name, v] : opts) {
-    if (!std::isfinite(**v) || **v < 0) {
-      std::ostringstream os;
-      os << name << " " << **v << ": must be a number >= 0 (metres)";
-      error = os.str();
-      return std::nullopt;
-    }
   }
   const tools::encounters::Ranges r{*a.encounter_range, *a.near_miss_range, *a.collision_range};
   if (!(r.collision <= r.near_miss && r.near_miss <= r.encounter)) {
@@ -85,9 +78,10 @@ void add_encounters(CLI::App& app, int& exit_code) {
   sub->add_option("inputs", a->inputs, "run directories (their logs/shoreside.lcmlog) or shoreside LCM log files")->required();
   sub->add_option("--ownship", a->ownship, "count only the pairs with this vessel");
   auto* enc = sub->add_option("--encounter-range", a->encounter_range,
-                              "recompute from the logged node reports: a pass within this is an encounter, m");
-  sub->add_option("--near-miss-range", a->near_miss_range, "... a near miss, m (with --encounter-range)");
-  sub->add_option("--collision-range", a->collision_range, "... a collision, m (with --encounter-range)");
+                              "recompute from the logged node reports: a pass within this is an encounter, m")
+                  ->check(host::number_in(mission::Limits::at_least(0)));
+  sub->add_option("--near-miss-range", a->near_miss_range, "... a near miss, m (with --encounter-range)")->check(host::number_in(mission::Limits::at_least(0)));
+  sub->add_option("--collision-range", a->collision_range, "... a collision, m (with --encounter-range)")->check(host::number_in(mission::Limits::at_least(0)));
   sub->add_option("--mission", a->mission,
                   "for LOG inputs: the mission whose shoreside.collisions ignore_groups, swing_range and max_gap a "
                   "recomputation uses (a RUN_DIR uses its own mission.yaml)")

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "host/cli_checks.hpp"
 #include "tools/forehand/commands.hpp"
 #include "tools/replay/replay_data.hpp"
 #include "tools/replay/replay_html.hpp"
@@ -73,11 +74,11 @@ void add_replay(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("replay", "write a self-contained HTML replay of a run directory (map, tracks, encounters, time slider)");
   sub->add_option("run_dir", a->run_dir, "run directory written by forehand run or forehand launch")->required();
   sub->add_option("-o,--out", a->out, "HTML file to write (default: RUN_DIR/replay.html)");
-  sub->add_option("--from", a->from, "show nothing before this mission time, seconds");
-  sub->add_option("--to", a->to, "show nothing after this mission time, seconds");
+  sub->add_option("--from", a->from, "show nothing before this mission time, seconds")->check(host::number_in(mission::Limits::any()));
+  sub->add_option("--to", a->to, "show nothing after this mission time, seconds")->check(host::number_in(mission::Limits::any()));
   sub->add_option("--max-points", a->max_points, "most points per track; the ones that shape the track are kept (keeps long runs small)")
       ->capture_default_str()
-      ->check(CLI::Range(size_t{2}, size_t{10'000'000}));
+      ->check(host::whole_number_in(mission::Limits::between(2, 10'000'000)));
   sub->add_flag("-q,--quiet", a->quiet, "no summary line");
   sub->footer(
       "Reads logs/<vessel>.lcmlog (NAV: the tracks; VISUAL: polygons), logs/shoreside.lcmlog (ENCOUNTER events;\n"

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "host/cli_checks.hpp"
 #include "host/process_host.hpp"
 #include "tools/forehand/commands.hpp"
 #include "tools/forehand/mission_args.hpp"
@@ -22,7 +23,7 @@ struct RunArgs {
 
 void add_common(CLI::App* sub, RunArgs& a) {
   sub->add_option("mission", a.mission, "mission file (YAML)")->required();
-  sub->add_option("--duration", a.duration, "mission seconds to run (default: the mission's duration)")->check(CLI::PositiveNumber);
+  sub->add_option("--duration", a.duration, "mission seconds to run (default: the mission's duration)")->check(host::number_in(mission::Limits::above(0)));
   sub->add_option("--out", a.out, "run directory (default: runs/<mission>-<host>-<time>)");
   sub->add_flag("-q,--quiet", a.quiet, "no progress output");
 }
@@ -41,7 +42,7 @@ void add_run(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "run a mission on the in-process host (deterministic, as fast as the CPU allows)");
   add_common(sub, *a);
-  sub->add_option("--seed", a->seed, "seed of every random draw (default: the mission's seed)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", a->seed, "seed of every random draw (default: the mission's seed)")->check(host::whole_number_in(mission::Limits::between(0, 2147483647)));
   sub->footer(
       "Writes a run directory: logs/<community>.lcmlog (LCM log format), mission.yaml, summary.json.\n"
       "Example:\n  forehand run missions/alpha.yaml --duration 1200 --out runs/alpha1\n"
@@ -74,7 +75,7 @@ void add_launch(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("launch", "launch a mission as real processes over LCM udpm (the live system)");
   add_common(sub, *a);
-  sub->add_option("--warp", a->warp, "time warp (default: the mission's warp)")->check(CLI::Range(0.01, 1000.0));
+  sub->add_option("--warp", a->warp, "time warp (default: the mission's warp)")->check(host::number_in(mission::Limits::between(0.01, 1000)));
   sub->add_option("--only", a->only, "start only these groups (shoreside and/or vessel names), e.g. to spread a mission over machines");
   sub->footer(
       "Starts lcm-logger per community, the shoreside group (forehand-shore-bridge, comms, collisions) and\n"

@@ -10,6 +10,7 @@
 #include <map>
 #include <thread>
 
+#include "host/cli_checks.hpp"
 #include "host/process_host.hpp"
 #include "tools/forehand/commands.hpp"
 #include "tools/forehand/mission_args.hpp"
@@ -105,7 +106,7 @@ void add_status(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<StatusArgs>();
   CLI::App* sub = app.add_subcommand("status", "show every vessel and app of a launched mission (like uMAC)");
   sub->add_option("mission", a->mission, "mission file of the launched mission")->required();
-  sub->add_option("--listen", a->listen, "seconds to listen before printing")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--listen", a->listen, "seconds to listen before printing")->capture_default_str()->check(host::number_in(mission::Limits::between(0.1, 3600)));
   sub->add_flag("--watch", a->watch, "refresh until Ctrl-C");
   sub->add_flag("-v,--verbose", a->verbose, "every status line of every app");
   sub->footer("Example:\n  forehand status missions/fleet/five.yaml --watch\n"

@@ -11,6 +11,7 @@
 #include <memory>
 #include <set>
 
+#include "host/cli_checks.hpp"
 #include "host/process_host.hpp"
 #include "tools/forehand/commands.hpp"
 #include "tools/forehand/mission_args.hpp"
@@ -108,7 +109,7 @@ void add_vessel_commands(CLI::App& app, int& exit_code) {
     CLI::App* sub = app.add_subcommand(name, help);
     sub->add_option("mission", a->mission, "mission file of the launched mission")->required();
     sub->add_option("--vessel", a->vessel, "vessel name, or all")->capture_default_str();
-    sub->add_option("--timeout", a->timeout, "seconds to wait for acknowledgements")->capture_default_str()->check(CLI::PositiveNumber);
+    sub->add_option("--timeout", a->timeout, "seconds to wait for acknowledgements")->capture_default_str()->check(host::number_in(mission::Limits::between(0.1, 3600)));
     sub->footer("Example:\n  forehand " + name + " --vessel all missions/alpha.yaml\n"
                 "Exit codes: 0 every addressed vessel acknowledged, 1 some did not, 2 usage error.");
     std::string verb = name;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "clock/clock.hpp"
+#include "ivp/domain_limits.hpp"
 #include "mission/yaml_fields.hpp"
 #include "vehicles/density/sweep_report.hpp"
 
@@ -55,7 +56,6 @@ density::CounterParams counter_params(const DensityConfig& c) {
 }
 
 ivp::Domain sweep_domain(const DensityConfig& c) {
-  ivp::Domain d;
   const auto axis = [](const char* prefix, double lo, double hi, double step) {
     try {
       return ivp::Axis::from_step(prefix, lo, hi, step);
@@ -66,9 +66,8 @@ ivp::Domain sweep_domain(const DensityConfig& c) {
       throw std::invalid_argument(key + what.substr(what.find(':')));
     }
   };
-  d.course = axis("sweep_course", c.sweep_course_min, c.sweep_course_max, c.sweep_course_step);
-  d.speed = axis("sweep_speed", c.sweep_speed_min, c.sweep_speed_max, c.sweep_speed_step);
-  return d;
+  return ivp::domain_of(axis("sweep_course", c.sweep_course_min, c.sweep_course_max, c.sweep_course_step),
+                        axis("sweep_speed", c.sweep_speed_min, c.sweep_speed_max, c.sweep_speed_step));
 }
 
 density::SweepParams sweep_params(const DensityConfig& c) {

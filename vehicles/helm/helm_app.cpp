@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "clock/clock.hpp"
+#include "ivp/domain_limits.hpp"
 #include "mission/yaml_fields.hpp"
 #include "vehicles/helm/behaviors/factory.hpp"
 
@@ -18,14 +19,14 @@ namespace forehand::vehicles {
 namespace {
 
 ivp::Domain make_domain(const DomainConfig& d, const mission::YamlReader& r, const YAML::Node& at) {
-  ivp::Domain dom;
   try {
-    dom.course = ivp::Axis::from_step("course", d.course_min, d.course_max, d.course_step);
-    dom.speed = ivp::Axis::from_step("speed", d.speed_min, d.speed_max, d.speed_step);
+    return ivp::domain_of(ivp::Axis::from_step("course", d.course_min, d.course_max, d.course_step),
+                          ivp::Axis::from_step("speed", d.speed_min, d.speed_max, d.speed_step));
   } catch (const std::invalid_argument& e) {
-    r.fail(at, "domain", e.what(), "min <= max and a step that divides max - min");
+    r.fail(at, "domain", e.what(),
+           "min <= max, a step that divides max - min, at most " + std::to_string(ivp::kMaxAxisPoints) + " points per axis and " +
+               std::to_string(ivp::kMaxDomainCells) + " cells");
   }
-  return dom;
 }
 
 struct ParsedHelm {
@@ -69,8 +70,9 @@ HelmApp::HelmApp(const mission::Mission& m, const mission::VesselSpec& vessel, H
       ledger_(ledger_params(config_.contacts)), home_(vessel.start.x, vessel.start.y) {
   for (const auto& t : templates_) alerts_.push_back(t.alert());
   ctx_.contacts = &ledger_;
-  domain_.course = ivp::Axis::from_step("course", config_.domain.course_min, config_.domain.course_max, config_.domain.course_step);
-  domain_.speed = ivp::Axis::from_step("speed", config_.domain.speed_min, config_.domain.speed_max, config_.domain.speed_step);
+  domain_ = ivp::domain_of(
+      ivp::Axis::from_step("course", config_.domain.course_min, config_.domain.course_max, config_.domain.course_step),
+      ivp::Axis::from_step("speed", config_.domain.speed_min, config_.domain.speed_max, config_.domain.speed_step));
   ctx_.domain = &domain_;
   ctx_.home = home_;
   if (config_.start_deployed) apply("DEPLOY");
