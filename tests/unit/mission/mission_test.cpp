@@ -252,6 +252,98 @@ INSTANTIATE_TEST_SUITE_P(
                 "          on_complete: HOME\n",
                 9, "vessels[0].helm.behaviors[0].on_complete", "'HOME' is not a known value",
                 "one of \"\" | RETURN | STATION | ALLSTOP"},
+        // Issue 12: holes in the input checks.
+        BadCase{"duplicate_top_level_key", Stage::parse,
+                "name: t\n"
+                "duration: 10\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "duration: 20\n",
+                5, "duration", "duplicate key (first at line 2)", "each key once in a mapping"},
+        BadCase{"duplicate_nested_key", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    sim:\n"
+                "      rate: 10\n"
+                "      rate: 20\n",
+                6, "vessels[0].sim.rate", "duplicate key (first at line 5)", "each key once in a mapping"},
+        BadCase{"multicast_group_not_an_address", Stage::parse,
+                "name: t\n"
+                "multicast_group: notanip\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "multicast_group", "'notanip' is not an IPv4 multicast address",
+                "a dotted address in 224.0.0.0 - 239.255.255.255, e.g. 239.255.76.67"},
+        BadCase{"multicast_group_unicast", Stage::parse,
+                "name: t\n"
+                "multicast_group: 10.0.0.1\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "multicast_group", "'10.0.0.1' is not an IPv4 multicast address", "a dotted address in 224.0.0.0"},
+        BadCase{"multicast_group_octet_too_big", Stage::parse,
+                "name: t\n"
+                "multicast_group: 239.255.76.670\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "multicast_group", "'239.255.76.670' is not an IPv4 multicast address", "a dotted address"},
+        BadCase{"yaml_nan_duration", Stage::parse,
+                "name: t\n"
+                "duration: .nan\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "duration", "'.nan' is not a number", "a number > 0"},
+        BadCase{"yaml_inf_start_point", Stage::parse,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    start: {x: .inf, y: 0}\n",
+                4, "vessels[0].start.x", "'.inf' is not a number", "a number"},
+        BadCase{"seglist_trailing_garbage", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - type: waypoint\n"
+                "          name: w\n"
+                "          points: \"60abc,90zz:110,90\"\n",
+                8, "vessels[0].helm.behaviors[0].points", "'60abc,90zz:110,90' is not a point list",
+                "[[x, y], ...] or \"x1,y1:x2,y2\""},
+        BadCase{"seglist_nan", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      behaviors:\n"
+                "        - type: waypoint\n"
+                "          name: w\n"
+                "          points: \"nan,0:10,0\"\n",
+                8, "vessels[0].helm.behaviors[0].points", "'nan,0:10,0' is not a point list", "[[x, y], ...]"},
+        BadCase{"helm_axis_too_fine", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      domain: {speed_step: 1e-7}\n",
+                5, "vessels[0].helm.domain",
+                "speed: step 1e-07 gives 50000001 points from 0 to 5, over the limit of 100000 (use a larger step)",
+                "min <= max, a step that divides max - min, at most 100000 points per axis and 1000000 cells"},
+        BadCase{"helm_axis_beyond_int", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      domain: {speed_max: 50, speed_step: 1e-300}\n",
+                5, "vessels[0].helm.domain", "speed: step 1e-300 gives 5e+301 points", "min <= max"},
+        BadCase{"helm_grid_too_many_cells", Stage::validate,
+                "name: t\n"
+                "vessels:\n"
+                "  - name: a\n"
+                "    helm:\n"
+                "      domain: {speed_step: 0.001}\n",
+                5, "vessels[0].helm.domain", "course x speed: 360 x 5001 = 1800360 cells, over the limit of 1000000 (use larger steps)",
+                "min <= max"},
         BadCase{"yaml_syntax", Stage::parse,
                 "name: t\n"
                 "vessels:\n"
