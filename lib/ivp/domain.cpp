@@ -16,8 +16,8 @@ Axis Axis::from_step(const std::string& name, double low, double high, double st
   if (!(intervals + 1 <= kMaxAxisPoints)) {
     throw std::invalid_argument(name + ": step " + mission::format_number(step) + " gives " +
                                 mission::format_number(std::floor(intervals) + 1) + " points from " +
-                                mission::format_number(low) + " to " + mission::format_number(high) + "; at most " +
-                                std::to_string(kMaxAxisPoints) + " points are allowed (use a larger step)");
+                                mission::format_number(low) + " to " + mission::format_number(high) + ", over the limit of " +
+                                std::to_string(kMaxAxisPoints) + " (use a larger step)");
   }
   const double rounded = std::round(intervals);
   if (std::fabs(intervals - rounded) > 1e-9 * std::max(1.0, intervals)) {
@@ -36,8 +36,8 @@ Domain domain_of(const Axis& course, const Axis& speed) {
   const long long cells = static_cast<long long>(course.n) * speed.n;
   if (cells > kMaxDomainCells) {
     throw std::invalid_argument("course x speed: " + std::to_string(course.n) + " x " + std::to_string(speed.n) + " = " +
-                                std::to_string(cells) + " cells; at most " + std::to_string(kMaxDomainCells) +
-                                " are allowed (use larger steps)");
+                                std::to_string(cells) + " cells, over the limit of " + std::to_string(kMaxDomainCells) +
+                                " (use larger steps)");
   }
   return Domain{course, speed};
 }

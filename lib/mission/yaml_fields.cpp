@@ -182,7 +182,7 @@ void YamlReader::operator()(const char* key, std::vector<double>& v, const char*
 void YamlReader::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = kv.first.IsScalar() ? kv.first.Scalar() : "(a list or mapping as a key)";
     if (std::find(known_.begin(), known_.end(), k) == known_.end()) {
       std::string allowed;
       for (size_t i = 0; i < known_.size(); ++i) allowed += (i ? ", " : "") + known_[i];

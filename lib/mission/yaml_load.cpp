@@ -14,6 +14,7 @@ namespace {
 
 std::string line_of(const YAML::Node& n) { return std::to_string(n.Mark().line + 1); }
 
+// Also rejects keys that are not scalars, so every later reader may take a key as a string.
 void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
   if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i) reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
@@ -22,7 +23,13 @@ void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const s
   if (!n.IsMap()) return;
   std::map<std::string, YAML::Node> seen;
   for (const auto& kv : n) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(a non-scalar key)";
+    // YAML allows a list or a mapping as a key ("? [a, b]"); no Forehand file has one, and every
+    // reader takes keys as strings.
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(file + ":" + line_of(kv.first) + ": " + (path.empty() ? "" : path + ": ") +
+                        "a key must be a plain name, not a list or mapping; allowed: name: value");
+    }
+    const std::string key = kv.first.Scalar();
     const std::string key_path = path.empty() ? key : path + "." + key;
     const auto [it, first] = seen.emplace(key, kv.first);
     if (!first) {

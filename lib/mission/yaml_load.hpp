@@ -18,8 +18,8 @@ inline constexpr std::size_t kMaxYamlFileBytes = 1 << 20;
 std::string read_yaml_text(const std::string& path, const std::string& what, std::size_t limit = kMaxYamlFileBytes);
 
 /// Parses `text` (`file` names it in errors) and rejects a key repeated in one mapping, naming
-/// both lines: yaml-cpp keeps both entries and every lookup finds the first, so the second
-/// would be silently ignored. Throws ConfigError.
+/// both lines (yaml-cpp keeps both entries and every lookup finds the first, so the second
+/// would be silently ignored), and a key that is a list or a mapping. Throws ConfigError.
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
 /// read_yaml_text + parse_yaml.

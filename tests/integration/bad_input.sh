@@ -40,6 +40,7 @@ printf '%s\n    helm:\n      domain: {speed_step: 1e-7}\n' "$base" > "$WORK/bad_
 check "$WORK/bad_domain.yaml" "vessels[0].helm.domain" "gives 50000001 points from 0 to 5, over the limit of 100000"
 { printf '%s\n#' "$base"; head -c 2000000 /dev/zero | tr '\0' x; echo; } > "$WORK/bad_big.yaml"
 check "$WORK/bad_big.yaml" "mission file is larger than 1 MiB" "at most 1048576 bytes"
+check "$SRC/tests/unit/mission/fuzz_cases/map_as_key.yaml" "map_as_key.yaml:3" "a key must be a plain name, not a list or mapping"
 set +e; timeout 10 "$BIN/forehand" run /dev/zero --out "$WORK/zero" -q 2> "$WORK/stderr"; rc=$?; set -e
 [ "$rc" = 2 ] || fail "/dev/zero: exit $rc, want 2 (124 = hung)"
 grep -qF "/dev/zero: the mission file is not a regular file" "$WORK/stderr" || fail "/dev/zero: $(cat "$WORK/stderr")"
