@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 #include <set>
+#include <string_view>
 
 #include "mission/yaml_load.hpp"
 
@@ -21,6 +22,17 @@ bool valid_name(const std::string& s) {
   for (char c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
   return s != "all" && s != "shoreside";
+}
+
+// A mission name names run directories (runs/<name>-<host>-<time>) and, as the default id,
+// the mission's DDS partition, where '*' and '?' are wildcards that would join other missions.
+bool valid_mission_label(const std::string& s) {
+  if (s.empty() || s.size() > 64 || s.front() == '.' || s.front() == ' ' || s.back() == ' ') return false;
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f || std::string_view("/\\*?[]\"'").find(c) != std::string_view::npos) return false;
+  }
+  return true;
 }
 
 // A dotted IPv4 address in 224.0.0.0/4, each part 0-255 in plain decimal. Checked here, at
@@ -51,7 +63,16 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
   }
   YamlReader top(root, file, "");
   visit(top, m);
-  if (m.id.empty()) m.id = m.name;
+  const bool id_given = !m.id.empty();
+  if (!id_given) m.id = m.name;
+  const std::string label_rule = "1-64 characters without / \\ * ? [ ] quotes or control characters, not starting with '.' or a space";
+  if (!valid_mission_label(m.name)) {
+    top.fail(root["name"], "name", "'" + m.name + "' is not a valid mission name" + (top.has("name") ? "" : " (from the file name)"),
+             label_rule);
+  }
+  if (id_given && !valid_mission_label(m.id)) {
+    top.fail(root["id"], "id", "'" + m.id + "' is not a valid mission id", label_rule + " (DDS takes '*' and '?' as wildcards)");
+  }
   if (!valid_multicast_group(m.multicast_group)) {
     top.fail(root["multicast_group"], "multicast_group", "'" + m.multicast_group + "' is not an IPv4 multicast address",
              "a dotted address in 224.0.0.0 - 239.255.255.255, e.g. 239.255.76.67");

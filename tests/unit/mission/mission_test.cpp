@@ -287,6 +287,18 @@ INSTANTIATE_TEST_SUITE_P(
                 "vessels:\n"
                 "  - name: a\n",
                 2, "multicast_group", "'239.255.76.670' is not an IPv4 multicast address", "a dotted address"},
+        BadCase{"mission_id_wildcard", Stage::parse,
+                "name: t\n"
+                "id: \"*\"\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "id", "'*' is not a valid mission id",
+                "1-64 characters without / \\ * ? [ ] quotes or control characters, not starting with '.' or a space (DDS takes '*' and '?' as wildcards)"},
+        BadCase{"mission_name_path", Stage::parse,
+                "name: ../up\n"
+                "vessels:\n"
+                "  - name: a\n",
+                1, "name", "'../up' is not a valid mission name", "1-64 characters without /"},
         BadCase{"yaml_nan_duration", Stage::parse,
                 "name: t\n"
                 "duration: .nan\n"
