@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,12 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing_support::read_file;
 
 TEST(ExperimentFuzz, MutatedExperimentsGiveConfigErrorsOnly) {
   // The experiments name their base missions as ../thesis/..., so the scratch copy keeps that layout.
@@ -34,7 +28,7 @@ TEST(ExperimentFuzz, MutatedExperimentsGiveConfigErrorsOnly) {
   fs::create_directories(dir / "experiments");
   fs::copy(src / "missions/thesis", dir / "thesis", fs::copy_options::recursive);
   std::vector<std::string> seeds;
-  for (int b = 1; b <= 6; ++b) seeds.push_back(read(src / ("missions/experiments/batch" + std::to_string(b) + ".yaml")));
+  for (int b = 1; b <= 6; ++b) seeds.push_back(read_file(src / ("missions/experiments/batch" + std::to_string(b) + ".yaml")));
   const std::string file = (dir / "experiments" / "fuzz.yaml").string();
   const auto problem = [&](const std::string& text) -> std::string {
     std::ofstream(file, std::ios::binary | std::ios::trunc) << text;

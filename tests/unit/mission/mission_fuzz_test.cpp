@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,12 +24,7 @@ namespace fs = std::filesystem;
 const fs::path kSource = FOREHAND_SOURCE_DIR;
 const fs::path kCases = kSource / "tests/unit/mission/fuzz_cases";
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing_support::read_file;
 
 // "" when the loader accepts the text or rejects it with a ConfigError; else what went wrong.
 std::string load_problem(const std::string& text) {
@@ -51,7 +45,7 @@ TEST(MissionFuzz, MutatedMissionsGiveConfigErrorsOnly) {
   std::vector<std::string> seeds;
   for (const char* m : {"missions/alpha.yaml", "missions/fleet/two.yaml", "missions/fleet/five.yaml",
                         "missions/thesis/batch6_density.yaml", "missions/thesis/batch6_sweep.yaml"}) {
-    seeds.push_back(read(kSource / m));
+    seeds.push_back(read_file(kSource / m));
     ASSERT_FALSE(seeds.back().empty()) << m;
     ASSERT_EQ(load_problem(seeds.back()), "") << m;
   }
@@ -68,7 +62,7 @@ TEST(MissionFuzz, RegressionCases) {
   for (const auto& e : fs::directory_iterator(kCases)) {
     if (e.path().extension() != ".yaml") continue;
     ++n;
-    EXPECT_EQ(load_problem(read(e.path())), "") << e.path();
+    EXPECT_EQ(load_problem(read_file(e.path())), "") << e.path();
   }
   EXPECT_GT(n, 0) << "no cases in " << kCases;
 }

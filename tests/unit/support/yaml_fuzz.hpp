@@ -122,6 +122,14 @@ class YamlMutator {
   std::mt19937_64 rng_;
 };
 
+/// A whole file's bytes ("" when unreadable): the fuzzers' seeds and regression cases.
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
 struct FuzzReport {
   long inputs = 0;
   double seconds = 0;
