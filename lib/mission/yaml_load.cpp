@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "mission/config_error.hpp"
 #include "mission/number_text.hpp"
@@ -15,13 +16,16 @@ namespace {
 std::string line_of(const YAML::Node& n) { return std::to_string(n.Mark().line + 1); }
 
 // Also rejects keys that are not scalars, so every later reader may take a key as a string.
-void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path) {
+// `seen` holds the text positions of the collections already checked: an alias (*a) is the
+// anchored node itself, and nested aliases ("billion laughs") would make a plain walk exponential.
+void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const std::string& path, std::set<int>& seen) {
+  if (!n.IsSequence() && !n.IsMap()) return;
+  if (!seen.insert(n.Mark().pos).second) return;
   if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < n.size(); ++i) reject_duplicate_keys(n[i], file, path + "[" + std::to_string(i) + "]", seen);
     return;
   }
-  if (!n.IsMap()) return;
-  std::map<std::string, YAML::Node> seen;
+  std::map<std::string, YAML::Node> first_of;
   for (const auto& kv : n) {
     // YAML allows a list or a mapping as a key ("? [a, b]"); no Forehand file has one, and every
     // reader takes keys as strings.
@@ -31,12 +35,12 @@ void reject_duplicate_keys(const YAML::Node& n, const std::string& file, const s
     }
     const std::string key = kv.first.Scalar();
     const std::string key_path = path.empty() ? key : path + "." + key;
-    const auto [it, first] = seen.emplace(key, kv.first);
+    const auto [it, first] = first_of.emplace(key, kv.first);
     if (!first) {
       throw ConfigError(file + ":" + line_of(kv.first) + ": " + key_path + ": duplicate key (first at line " +
                         line_of(it->second) + "); allowed: each key once in a mapping");
     }
-    reject_duplicate_keys(kv.second, file, key_path);
+    reject_duplicate_keys(kv.second, file, key_path, seen);
   }
 }
 
@@ -67,7 +71,8 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
-  reject_duplicate_keys(root, file, "");
+  std::set<int> seen;
+  reject_duplicate_keys(root, file, "", seen);
   return root;
 }
 

@@ -85,5 +85,19 @@ TEST(YamlDuplicateKeys, InsideSequencesAndFlowMappings) {
   EXPECT_NO_THROW(parse_yaml("a: {x: 1}\nb: {x: 1}\nc: [{x: 1}, {x: 2}]\n", "m.yaml"));  // same key, different mappings
 }
 
+// An alias is the anchored node itself: nested aliases ("billion laughs") give 9^12 paths through
+// a hundred nodes, and the check must visit each node once, not each path.
+TEST(YamlDuplicateKeys, NestedAliasesAreCheckedOnceEach) {
+  std::string text = "a: &a [x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 12; ++i) {
+    const std::string prev = i == 1 ? "a" : "b" + std::to_string(i - 1);
+    text += "b" + std::to_string(i) + ": &b" + std::to_string(i) + " [";
+    for (int k = 0; k < 9; ++k) text += (k ? ", *" : "*") + prev;
+    text += "]\n";
+  }
+  EXPECT_NO_THROW(parse_yaml(text, "laughs.yaml"));
+  EXPECT_THROW(parse_yaml(text + "c: {d: *a, d: 2}\n", "laughs.yaml"), ConfigError);
+}
+
 }  // namespace
 }  // namespace forehand::mission
