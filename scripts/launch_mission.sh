@@ -8,6 +8,7 @@ warp="${2:-10}"
 "$bin/forehand" launch "$mission" --warp "$warp" --duration 100000 &
 launcher=$!
 trap 'kill -TERM $launcher 2>/dev/null; wait $launcher' INT TERM
-sleep 2
-"$bin/forehand" deploy --vessel all "$mission"
+# deploy resends until every vessel acknowledges; a vessel that does not is reported, and the
+# launch goes on (set -e must not leave the launcher running without this script).
+"$bin/forehand" deploy --vessel all "$mission" --timeout 15 || echo "launch_mission: not every vessel acknowledged DEPLOY" >&2
 wait $launcher

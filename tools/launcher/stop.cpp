@@ -98,9 +98,10 @@ std::vector<fs::path> running_launches(const std::string& mission_id, int shores
     std::error_code link_ec;
     const fs::path run_dir = fs::read_symlink(e.path(), link_ec);
     nlohmann::json j;
+    // A launch registers after writing launch.json, so an entry without a readable one (its run
+    // directory removed) or with a dead launcher (killed before it could unregister) is stale.
     if (link_ec || !read_launch_json(run_dir, j) || !launcher_of(j).alive()) {
-      // Left by a launcher that was killed (or is still writing launch.json: it is alive then).
-      if (!link_ec && read_launch_json(run_dir, j)) fs::remove(e.path(), link_ec);
+      fs::remove(e.path(), link_ec);
       continue;
     }
     if (j.value("mission_id", "") == mission_id && j.value("shoreside_port", 0) == shoreside_port) out.push_back(run_dir);
