@@ -37,7 +37,7 @@ OwnshipParams ownship_params(const mission::Mission* m, const std::string& vesse
         const auto& c = templates.front();
         p.alert_range = c.alert_range >= 0 ? c.alert_range : c.params.pwt_outer_dist;
         p.safe_cpa = c.params.max_util_cpa_dist;
-        p.in_extremis_range = c.params.max_util_cpa_dist;
+        p.in_extremis_range = c.params.standon_act_range();  // where the stand-on vessel may act
         from += ", avd_colregs template " + c.common.name;
       }
       p.validate();

@@ -46,7 +46,7 @@ vessels:
     helm:
       behaviors:
         - {type: avd_colregs, name: avdcol_, mode: SURVEYING, pwt_outer_dist: 80, pwt_inner_dist: 20,
-           completed_dist: 90, max_util_cpa_dist: 25, min_util_cpa_dist: 10}
+           completed_dist: 90, max_util_cpa_dist: 25, min_util_cpa_dist: 10, inextremis_range: 25}
   - name: b
     port: 7652
     start: {x: 100, y: 100, heading: 270, speed: 0}
@@ -120,7 +120,7 @@ TEST(ColregsAnalysis, RunDirWithTheMissionsParameters) {
   EXPECT_EQ(a.runs[0].ownships[0].vessel, "a");
   EXPECT_DOUBLE_EQ(pa.alert_range, 80);
   EXPECT_DOUBLE_EQ(pa.safe_cpa, 25);
-  EXPECT_DOUBLE_EQ(pa.in_extremis_range, 25);
+  EXPECT_DOUBLE_EQ(pa.in_extremis_range, 25);  // the template's inextremis_range (default: halfway, 52.5)
   EXPECT_DOUBLE_EQ(pa.collision_range, 4);
   // b has no template: the defaults, but the shoreside's collision range.
   EXPECT_DOUBLE_EQ(a.runs[0].ownships[1].params.alert_range, 60);
