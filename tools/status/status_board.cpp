@@ -1,0 +1,78 @@
+#include "tools/status/status_board.hpp"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "shoreside/shoreside_apps.hpp"
+#include "vehicles/vessel_apps.hpp"
+
+namespace forehand::tools {
+
+std::vector<ExpectedApp> expected_apps(const mission::Mission& m) {
+  std::vector<ExpectedApp> out;
+  for (const auto* info : shoreside::shoreside_apps()) out.push_back({"shoreside", info->kind});
+  for (const auto& v : m.vessels) {
+    for (const auto* info : vehicles::vessel_apps(m, v)) out.push_back({v.name, info->kind});
+  }
+  return out;
+}
+
+void StatusBoard::add(const fhmsg::node_report_t& r) {
+  vessels[r.name] = r;
+  newest = std::max(newest, r.utime);
+}
+
+void StatusBoard::add(const fhmsg::appcast_t& a) {
+  apps[a.node + "/" + a.app] = a;
+  newest = std::max(newest, a.utime);
+}
+
+MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp>& expected, double stale_after_s) {
+  MissionHealth h;
+  std::set<std::string> keys;
+  for (const auto& e : expected) {
+    keys.insert(e.key());
+    AppHealth a;
+    a.app = e;
+    a.stale_after_s = stale_after_s;
+    const auto it = b.apps.find(e.key());
+    if (it != b.apps.end()) {
+      a.heard = true;
+      a.silent_s = b.now() - static_cast<double>(it->second.utime) * 1e-6;
+    }
+    h.apps.push_back(a);
+  }
+  for (const auto& [key, a] : b.apps) {
+    if (!keys.count(key)) h.strays.push_back(key);
+  }
+  return h;
+}
+
+std::vector<std::string> MissionHealth::warnings() const {
+  std::vector<std::string> out;
+  for (const auto& a : apps) {
+    if (a.ok()) continue;
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(1);
+    os << a.app.key() << ": ";
+    if (!a.heard) {
+      os << "no APPCAST heard (not running, or not started yet)";
+    } else {
+      os << "silent for " << a.silent_s << " s of mission time (dead or hung?)";
+    }
+    out.push_back(os.str());
+  }
+  for (const auto& s : strays) out.push_back(s + ": heard, but the mission runs no such app (another mission on this port?)");
+  return out;
+}
+
+bool MissionHealth::helm_stale(const std::string& vessel) const {
+  for (const auto& a : apps) {
+    if (a.app.node == vessel && a.app.kind == "helm") return !a.ok();
+  }
+  return false;  // the vessel runs no helm: nothing to be stale
+}
+
+}  // namespace forehand::tools

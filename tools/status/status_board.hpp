@@ -1,0 +1,62 @@
+#pragma once
+// What `forehand status` knows of a launched mission: the last NODE_REPORT of every vessel and the
+// last APPCAST of every app heard on the shoreside bus, compared with what the mission says should
+// run (uMAC shows what it hears; a dead app is simply missing there - here it is a warning).
+
+#include <fhmsg/appcast_t.hpp>
+#include <fhmsg/node_report_t.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mission/mission.hpp"
+
+namespace forehand::tools {
+
+/// An app the mission runs: `node` is a vessel name or "shoreside", `kind` the app kind ("helm").
+struct ExpectedApp {
+  std::string node, kind;
+  std::string key() const { return node + "/" + kind; }
+};
+
+/// Every app of the mission's process groups (the shoreside's, then each vessel's `apps:`), as
+/// `forehand launch` starts them. Throws mission::ConfigError for a bad `apps:` list.
+std::vector<ExpectedApp> expected_apps(const mission::Mission& m);
+
+struct StatusBoard {
+  std::map<std::string, fhmsg::node_report_t> vessels;  // by name
+  std::map<std::string, fhmsg::appcast_t> apps;         // by "node/app"
+  int64_t newest = 0;  // newest utime heard, microseconds of mission time
+  int64_t garbled = 0;
+
+  void add(const fhmsg::node_report_t& r);
+  void add(const fhmsg::appcast_t& a);
+  double now() const { return static_cast<double>(newest) * 1e-6; }
+};
+
+/// One app's standing against the mission.
+struct AppHealth {
+  ExpectedApp app;
+  bool heard = false;
+  double silent_s = 0;  // mission seconds since its last APPCAST (when heard)
+  bool ok() const { return heard && silent_s <= stale_after_s; }
+  double stale_after_s = 0;
+};
+
+/// Health of every expected app: an app never heard, or silent for more than `stale_after_s`
+/// mission seconds (APPCASTs come every kAppcastPeriod), is not ok. Also lists apps heard that the
+/// mission does not run (another mission on the same port, or a stray process) as `strays`.
+struct MissionHealth {
+  std::vector<AppHealth> apps;
+  std::vector<std::string> strays;  // "node/app" keys
+  /// Human lines, one per problem: "alder/helm: silent for 12.5 s (dead or hung?)", ...
+  std::vector<std::string> warnings() const;
+  /// True when the vessel's helm is not ok: the mode its node report carries is stale.
+  bool helm_stale(const std::string& vessel) const;
+};
+
+MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp>& expected, double stale_after_s);
+
+}  // namespace forehand::tools
