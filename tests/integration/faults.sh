@@ -4,12 +4,8 @@
 # carry on alone. The launcher reports each death at once.
 source "$(dirname "$0")/lib.sh"
 in_own_netns "$@"
-sed -e 's/start_deployed: false/start_deployed: true/' "$SRC/missions/fleet/two.yaml" > "$WORK/two.yaml"
-M="$WORK/two.yaml"
-"$BIN/forehand" launch "$M" --warp 10 --duration 400 --out "$WORK/run" -q > "$WORK/launch.txt" 2>&1 &
-launcher=$!
+launch_two_deployed 400
 sleep 4
-L="$WORK/run/launch.json"
 pid_of() { json "$L" "[p['pid'] for p in j['processes'] if p['group']=='$1' and p['app']=='$2'][0]"; }
 argv_of() { json "$L" "' '.join(p['argv'] for p in j['processes'] if p['group']=='$1' and p['app']=='$2')"; }
 kill -KILL "$(pid_of alder bridge)"

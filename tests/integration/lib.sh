@@ -47,3 +47,14 @@ alive() {
 }
 all_alive() { for p in "$@"; do alive "$p" || return 1; done; }
 none_alive() { for p in "$@"; do ! alive "$p" || return 1; done; }
+
+# launch_two_deployed DURATION: missions/fleet/two.yaml with both vessels deployed from the start,
+# launched at warp 10 in the background into $WORK/run; sets M (the mission), L (its
+# launch.json) and launcher (the launcher's pid).
+launch_two_deployed() {
+  sed -e 's/start_deployed: false/start_deployed: true/' "$SRC/missions/fleet/two.yaml" > "$WORK/two.yaml"
+  M="$WORK/two.yaml"
+  L="$WORK/run/launch.json"
+  "$BIN/forehand" launch "$M" --warp 10 --duration "$1" --out "$WORK/run" -q > "$WORK/launch.txt" 2>&1 &
+  launcher=$!
+}

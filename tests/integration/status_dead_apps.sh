@@ -5,12 +5,8 @@
 # and DDS in this test's own namespace.
 source "$(dirname "$0")/lib.sh"
 in_own_netns "$@"
-sed -e 's/start_deployed: false/start_deployed: true/' "$SRC/missions/fleet/two.yaml" > "$WORK/two.yaml"
-M="$WORK/two.yaml"
-"$BIN/forehand" launch "$M" --warp 10 --duration 600 --out "$WORK/run" -q > "$WORK/launch.txt" 2>&1 &
-launcher=$!
+launch_two_deployed 600
 trap 'kill -TERM "$launcher" 2>/dev/null || true; wait "$launcher" 2>/dev/null || true; rm -rf "$WORK"' EXIT
-L="$WORK/run/launch.json"
 wait_until 30 "launch.json written" test -s "$L"
 status() { "$BIN/forehand" status "$M" --listen 1 > "$WORK/status.txt" 2>&1 || true; }
 clean() { status; grep -qE "^alder +ACTIVE:SURVEYING " "$WORK/status.txt" && ! grep -q "^WARNING:" "$WORK/status.txt"; }
