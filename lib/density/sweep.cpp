@@ -7,9 +7,9 @@
 namespace forehand::density {
 
 void validate(const SweepParams& p) {
-  if (!(p.range_limit > 0) || !std::isfinite(p.range_limit)) throw std::invalid_argument("range_limit must be > 0");
-  if (!(p.distance > 0) || !std::isfinite(p.distance)) throw std::invalid_argument("distance must be > 0");
-  if (!(p.max_time > 0) || !std::isfinite(p.max_time)) throw std::invalid_argument("max_time must be > 0");
+  if (!(p.range_limit > 0) || !std::isfinite(p.range_limit)) throw SweepParamError("range_limit", "must be > 0");
+  if (!(p.distance > 0) || !std::isfinite(p.distance)) throw SweepParamError("distance", "must be > 0");
+  if (!(p.max_time > 0) || !std::isfinite(p.max_time)) throw SweepParamError("max_time", "must be > 0");
   validate(p.utility);
 }
 

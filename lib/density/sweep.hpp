@@ -6,6 +6,9 @@
 #include <Eigen/Core>
 
 #include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "density/counter.hpp"
 #include "ivp/domain.hpp"
@@ -21,7 +24,14 @@ struct SweepParams {
   UtilityParams utility;
 };
 
-/// Throws std::invalid_argument naming the field.
+/// A bad SweepParams field, named apart from the message so a caller can put its own key on it.
+struct SweepParamError : std::invalid_argument {
+  SweepParamError(std::string f, const std::string& why) : std::invalid_argument(f + " " + why), field(std::move(f)), detail(why) {}
+  std::string field;   // "range_limit", "distance" or "max_time"
+  std::string detail;  // e.g. "must be > 0"
+};
+
+/// Throws SweepParamError naming the field (std::invalid_argument from validate(UtilityParams)).
 void validate(const SweepParams& p);
 
 /// Rows are course indices and columns speed indices of the domain, as ivp::Grid.

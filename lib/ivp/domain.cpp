@@ -9,19 +9,20 @@
 namespace forehand::ivp {
 
 Axis Axis::from_step(const std::string& name, double low, double high, double step) {
-  if (!(step > 0)) throw std::invalid_argument(name + ": step must be > 0");
-  if (!(high >= low)) throw std::invalid_argument(name + ": high must be >= low");
+  using Part = AxisError::Part;
+  if (!(step > 0)) throw AxisError(Part::step, name, "step must be > 0");
+  if (!(high >= low)) throw AxisError(Part::high, name, "high must be >= low");
   const double intervals = (high - low) / step;
   // Checked in double, before any conversion to int can overflow.
   if (!(intervals + 1 <= kMaxAxisPoints)) {
-    throw std::invalid_argument(name + ": step " + mission::format_number(step) + " gives " +
-                                mission::format_number(std::floor(intervals) + 1) + " points from " +
-                                mission::format_number(low) + " to " + mission::format_number(high) + ", over the limit of " +
-                                std::to_string(kMaxAxisPoints) + " (use a larger step)");
+    throw AxisError(Part::step, name,
+                    "step " + mission::format_number(step) + " gives " + mission::format_number(std::floor(intervals) + 1) +
+                        " points from " + mission::format_number(low) + " to " + mission::format_number(high) +
+                        ", over the limit of " + std::to_string(kMaxAxisPoints) + " (use a larger step)");
   }
   const double rounded = std::round(intervals);
   if (std::fabs(intervals - rounded) > 1e-9 * std::max(1.0, intervals)) {
-    throw std::invalid_argument(name + ": step must divide high - low exactly");
+    throw AxisError(Part::step, name, "step must divide high - low exactly");
   }
   return Axis{low, high, static_cast<int>(rounded) + 1};
 }

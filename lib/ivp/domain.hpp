@@ -1,9 +1,21 @@
 #pragma once
 // The helm's decision domain: a regular grid over course (degrees) and speed (m/s).
 
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace forehand::ivp {
+
+/// A bad axis: which of its parameters is at fault, so a caller can name its own key for it
+/// (the density app's sweep_speed_step, say) without reading the message.
+struct AxisError : std::invalid_argument {
+  enum class Part { step, high };
+  AxisError(Part p, const std::string& axis, std::string why)
+      : std::invalid_argument(axis + ": " + why), part(p), detail(std::move(why)) {}
+  Part part;
+  std::string detail;  // the message without the axis name
+};
 
 /// One decision variable sampled at n points low, low+delta, ..., high.
 struct Axis {
@@ -11,8 +23,8 @@ struct Axis {
   double high = 0;
   int n = 1;
 
-  /// Builds an axis from low, high and step; throws std::invalid_argument when the step does
-  /// not divide the range (within 1e-9) or the range is empty.
+  /// Builds an axis from low, high and step; throws AxisError (a std::invalid_argument) when the
+  /// step does not divide the range (within 1e-9), gives too many points, or the range is empty.
   static Axis from_step(const std::string& name, double low, double high, double step);
 
   double delta() const { return n > 1 ? (high - low) / (n - 1) : 0.0; }

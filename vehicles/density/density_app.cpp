@@ -59,11 +59,10 @@ ivp::Domain sweep_domain(const DensityConfig& c) {
   const auto axis = [](const char* prefix, double lo, double hi, double step) {
     try {
       return ivp::Axis::from_step(prefix, lo, hi, step);
-    } catch (const std::invalid_argument& e) {
-      // e.g. "sweep_course_step: step must divide high - low exactly"
-      const std::string what = e.what();
-      const std::string key = std::string(prefix) + (what.find("high must") != std::string::npos ? "_max" : "_step");
-      throw std::invalid_argument(key + what.substr(what.find(':')));
+    } catch (const ivp::AxisError& e) {
+      // Named by this app's own key, e.g. "sweep_course_step: step must divide high - low exactly".
+      const std::string key = std::string(prefix) + (e.part == ivp::AxisError::Part::high ? "_max" : "_step");
+      throw std::invalid_argument(key + ": " + e.detail);
     }
   };
   return ivp::domain_of(axis("sweep_course", c.sweep_course_min, c.sweep_course_max, c.sweep_course_step),
@@ -78,9 +77,9 @@ density::SweepParams sweep_params(const DensityConfig& c) {
   p.utility = c.utility;
   try {
     density::validate(p);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    throw std::invalid_argument(what.rfind("distance", 0) == 0 || what.rfind("max_time", 0) == 0 ? "sweep_" + what : what);
+  } catch (const density::SweepParamError& e) {
+    // distance and max_time are this app's sweep_distance and sweep_max_time; range_limit is its own.
+    throw std::invalid_argument((e.field == "range_limit" ? e.field : "sweep_" + e.field) + " " + e.detail);
   }
   return p;
 }
@@ -97,7 +96,7 @@ void DensityApp::on_attach(app::Bus& bus) {
     nav_ok_ = true;
   });
   bus.subscribe<fhmsg::node_report_t>("NODE_REPORT", [this](const fhmsg::node_report_t& r) { on_node_report(r); });
-  bus.subscribe<fhmsg::visual_t>("VISUAL", [this](const fhmsg::visual_t& v) { on_visual(v); });
+  bus.subscribe<fhmsg::helm_goal_t>("HELM_GOAL", [this](const fhmsg::helm_goal_t& g) { on_goal(g); });
 }
 
 void DensityApp::on_node_report(const fhmsg::node_report_t& r) {
@@ -108,12 +107,12 @@ void DensityApp::on_node_report(const fhmsg::node_report_t& r) {
   c.heard = static_cast<double>(r.utime) * 1e-6;
 }
 
-void DensityApp::on_visual(const fhmsg::visual_t& v) {
-  if (v.label != config_.goal_label || (!v.vessel.empty() && v.vessel != node())) return;
-  if (v.active && v.n >= 1 && v.xs.size() >= 1 && v.ys.size() >= 1) {
-    goal_ = geom::Vec2{v.xs[0], v.ys[0]};
-    goal_source_ = v.source;
-  } else if (!v.active && v.source == goal_source_) {
+void DensityApp::on_goal(const fhmsg::helm_goal_t& g) {
+  if (!g.vessel.empty() && g.vessel != node()) return;
+  if (g.active && std::isfinite(g.x) && std::isfinite(g.y)) {
+    goal_ = geom::Vec2{g.x, g.y};
+    goal_source_ = g.source;
+  } else {
     goal_.reset();
   }
 }
@@ -146,7 +145,7 @@ void DensityApp::iterate(double now) {
   // 1e-9: a period that is a multiple of the iteration interval is not skipped by rounding.
   if (sweep_on() && (sweep_time_ < 0 || now - sweep_time_ >= config_.sweep_period - 1e-9)) publish_sweep(now, states);
   if (!goal_) {
-    idle_reason_ = "no goal: no VISUAL '" + config_.goal_label + "' from the helm yet";
+    idle_reason_ = "no goal: no active HELM_GOAL from the helm";
     return;
   }
   idle_reason_.clear();
@@ -283,8 +282,8 @@ const app::AppInfo& DensityApp::info() {
       {{"NAV", "fhmsg.nav_t", "ownship pose", "x=-250 y=-75 heading=90 speed=2.3"},
        {"NODE_REPORT", "fhmsg.node_report_t", "other vessels relayed by shoreside comms (own name skipped)",
         "name=abe x=67 y=80 heading=180 speed=1.6"},
-       {"VISUAL", "fhmsg.visual_t", "the helm's goal: the point labelled goal_label",
-        "source=waypt_transit label=next_point kind=point xs=[420] ys=[-75]"}},
+       {"HELM_GOAL", "fhmsg.helm_goal_t", "the helm's goal: where it is taking the vessel, every second",
+        "vessel=nelson source=waypt_transit active=true x=420 y=-75"}},
       {{"DENSITY", "fhmsg.density_t", "per speed: peak, utility, min range, closest contact, at rate",
         "method=exact range_limit=70 speeds=[0.1..5] peak=[0,..,2] utility=[100,..,60]"},
        {"DENSITY_SWEEP", "fhmsg.density_sweep_t",

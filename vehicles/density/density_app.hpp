@@ -5,10 +5,10 @@
 // on DENSITY at its rate.
 //
 // Inputs: NAV (ownship), NODE_REPORT (other vessels, relayed by shoreside comms; its own name
-// is skipped), VISUAL from the helm: the point labelled goal_label ("next_point", posted by the
-// waypoint behaviors when it changes) is the goal, as the thesis app took VIEW_POINT. An erase
-// (active = false) from the behavior that set the goal clears it. Without NAV or a goal nothing
-// is published, and the report says why.
+// is skipped), HELM_GOAL from the helm: the point it is taking the vessel to (the running
+// waypoint's next point; the thesis app took the VIEW_POINT meant for the viewer), repeated every
+// second, so a density app that starts late or restarts has it within a second. An inactive
+// HELM_GOAL clears it. Without NAV or a goal nothing is published, and the report says why.
 //
 // With sweep_period > 0 it also sweeps the whole course x speed domain (density::sweep) every
 // sweep_period seconds (at the first iteration at least that long after the last) and publishes
@@ -16,7 +16,7 @@
 
 #include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/node_report_t.hpp>
-#include <fhmsg/visual_t.hpp>
+#include <fhmsg/helm_goal_t.hpp>
 
 #include <map>
 #include <optional>
@@ -65,7 +65,7 @@ class DensityApp : public app::App {
     double heard = 0;  // mission time of the report, s
   };
   void on_node_report(const fhmsg::node_report_t& r);
-  void on_visual(const fhmsg::visual_t& v);
+  void on_goal(const fhmsg::helm_goal_t& g);
   void publish_sweep(double now, const std::vector<density::ContactState>& states);
 
   DensityConfig config_;

@@ -18,7 +18,6 @@ struct DensityConfig {
   double max_speed = 5;              // m/s
   double speed_step = 0.1;           // m/s
   double contact_max_age = 30;       // s: a contact not heard from for longer is dropped
-  std::string goal_label = "next_point";  // VISUAL label whose point is the goal
   density::UtilityParams utility;
   // The optional course x speed sweep (DENSITY_SWEEP), off by default: batch runs need not pay
   // for it. The domain defaults to the helm's (helm.domain), so the helm can use it as is.
@@ -39,7 +38,6 @@ void visit(V& v, DensityConfig& c) {
   v("max_speed", c.max_speed, "highest candidate speed, m/s", Limits::above(0));
   v("speed_step", c.speed_step, "candidate speeds speed_step, 2 speed_step, ... max_speed, m/s", Limits::above(0));
   v("contact_max_age", c.contact_max_age, "seconds after its last report a contact is dropped", Limits::above(0));
-  v("goal_label", c.goal_label, "label of the helm's VISUAL point taken as the goal");
   v("max_utility", c.utility.max_utility, "utility of a speed that meets nobody");
   v("penalty", c.utility.penalty, "utility lost per contact in range at the peak", Limits::at_least(0));
   v("floor", c.utility.floor, "lowest utility");

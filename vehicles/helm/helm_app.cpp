@@ -2,6 +2,7 @@
 
 #include <fhmsg/command_ack_t.hpp>
 #include <fhmsg/desired_t.hpp>
+#include <fhmsg/helm_goal_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/visual_t.hpp>
@@ -215,6 +216,7 @@ void HelmApp::iterate(double now) {
     allstop_ = reason;
     publish_desired(now, 0, 0, true);
     publish_state(now);
+    publish_goal(now, false);  // the last goal, repeated: the behaviors did not run
     return;
   }
 
@@ -258,6 +260,35 @@ void HelmApp::iterate(double now) {
   retire_completed();
   publish_state(now);
   publish_visuals(now);
+  publish_goal(now, true);
+}
+
+void HelmApp::publish_goal(double now, bool behaviors_ran) {
+  // The first behavior that is taking the vessel somewhere (MOOS: the waypoint's next point).
+  GoalState g;
+  if (!behaviors_ran) {
+    g = goal_;
+  } else {
+    for (const auto& b : behaviors_) {
+      if (const auto p = b->goal()) {
+        g = {true, b->name(), *p};
+        break;
+      }
+    }
+  }
+  const bool changed = !(g == goal_);
+  if (!changed && goal_time_ >= 0 && now - goal_time_ < kGoalPeriod - 1e-9) return;
+  if (!behaviors_ran && goal_time_ < 0) return;  // nothing to repeat yet
+  goal_ = g;
+  goal_time_ = now;
+  fhmsg::helm_goal_t msg;
+  msg.utime = clock::to_utime(now);
+  msg.vessel = node();
+  msg.source = g.source;
+  msg.active = g.active;
+  msg.x = g.point.x();
+  msg.y = g.point.y();
+  bus().publish("HELM_GOAL", msg);
 }
 
 void HelmApp::publish_desired(double now, double heading, double speed, bool allstop) {
@@ -367,6 +398,8 @@ const app::AppInfo& HelmApp::info() {
         "state=DRIVE mode=ACTIVE:SURVEYING allstop=clear active=[waypt_survey]"},
        {"COMMAND_ACK", "fhmsg.command_ack_t", "acknowledgement of each command addressed to this vessel",
         "vessel=henry verb=DEPLOY sequence=1 accepted=true mode=ACTIVE:SURVEYING"},
+       {"HELM_GOAL", "fhmsg.helm_goal_t", "where the helm is taking the vessel (the running waypoint's next point), on change and every second",
+        "vessel=nelson source=waypt_shuttle active=true x=420 y=-75"},
        {"VISUAL", "fhmsg.visual_t", "behavior shapes when they change", "source=waypt_survey label=route kind=seglist"}},
       [](std::ostream& os) {
         os << "vessels:\n  - name: henry\n    helm:\n";

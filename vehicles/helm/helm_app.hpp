@@ -53,6 +53,9 @@ class HelmApp : public app::App {
   void publish_desired(double now, double heading, double speed, bool allstop);
   void publish_state(double now);
   void publish_visuals(double now);
+  /// HELM_GOAL when the goal changed, else at most every kGoalPeriod: a late or restarted
+  /// subscriber has it within a period. Without behaviors_ran the last goal is only repeated.
+  void publish_goal(double now, bool behaviors_ran);
   static bool mode_matches(const std::string& mode, const std::string& condition);
 
   std::string mission_id_;
@@ -79,6 +82,17 @@ class HelmApp : public app::App {
   std::string allstop_ = "clear";
   int empty_iterations_ = 0;
   std::vector<std::string> active_;
+  struct GoalState {
+    bool active = false;
+    std::string source;
+    geom::Vec2 point{0, 0};
+    bool operator==(const GoalState& o) const {
+      return active == o.active && source == o.source && point.x() == o.point.x() && point.y() == o.point.y();
+    }
+  };
+  static constexpr double kGoalPeriod = 1.0;  // mission seconds between repeats of an unchanged goal
+  GoalState goal_;
+  double goal_time_ = -1;  // when HELM_GOAL last went out; -1 never
   std::vector<std::string> relaxed_;  // constraints the last decision dropped (ivp::Decision::relaxed)
   double desired_heading_ = 0, desired_speed_ = 0;
   std::map<std::string, Visual> posted_visuals_;

@@ -5,7 +5,7 @@
 #include <fhmsg/density_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/node_report_t.hpp>
-#include <fhmsg/visual_t.hpp>
+#include <fhmsg/helm_goal_t.hpp>
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
@@ -59,16 +59,13 @@ class SweepHost {
     publish("NAV", n);
   }
   void goal(double x, double y) {
-    fhmsg::visual_t v{};
-    v.vessel = "nelson";
-    v.source = "waypt";
-    v.label = "next_point";
-    v.kind = "point";
-    v.active = true;
-    v.n = 1;
-    v.xs = {x};
-    v.ys = {y};
-    publish("VISUAL", v);
+    fhmsg::helm_goal_t g{};
+    g.vessel = "nelson";
+    g.source = "waypt";
+    g.active = true;
+    g.x = x;
+    g.y = y;
+    publish("HELM_GOAL", g);
   }
   void contact(const std::string& name, double x, double y, double heading, double speed, double t) {
     fhmsg::node_report_t r{};

@@ -3,7 +3,7 @@
 #include <fhmsg/density_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/node_report_t.hpp>
-#include <fhmsg/visual_t.hpp>
+#include <fhmsg/helm_goal_t.hpp>
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
@@ -52,17 +52,14 @@ class DensityAppHost : public ::testing::Test {
     n.heading = 90;
     publish("NAV", n);
   }
-  void goal(double x, double y, bool active = true, const std::string& source = "waypt") {
-    fhmsg::visual_t v{};
-    v.vessel = "nelson";
-    v.source = source;
-    v.label = "next_point";
-    v.kind = "point";
-    v.active = active;
-    v.n = 1;
-    v.xs = {x};
-    v.ys = {y};
-    publish("VISUAL", v);
+  void goal(double x, double y, bool active = true, const std::string& vessel = "nelson") {
+    fhmsg::helm_goal_t g{};
+    g.vessel = vessel;
+    g.source = "waypt";
+    g.active = active;
+    g.x = x;
+    g.y = y;
+    publish("HELM_GOAL", g);
   }
   void contact(const std::string& name, double x, double y, double heading, double speed, double t) {
     fhmsg::node_report_t r{};
@@ -138,11 +135,11 @@ TEST_F(DensityAppHost, ContactsExpireAndGoalsClear) {
   EXPECT_EQ(seen_.density.back().num_contacts, 0);
   EXPECT_EQ(app_->contacts(), 0u);
   EXPECT_TRUE(has_line(report(), "1 expired"));
-  goal(0, 0, false, "another_behavior");  // not the goal's source: no effect
+  goal(0, 0, false, "abe");  // another vessel's helm: no effect
   const size_t before = seen_.density.size();
   host_.run(7.0);
   EXPECT_GT(seen_.density.size(), before);
-  goal(0, 0, false, "waypt");
+  goal(0, 0, false);  // our helm takes the vessel nowhere: the goal clears
   const size_t after = seen_.density.size();
   host_.run(8.0);
   EXPECT_EQ(seen_.density.size(), after);

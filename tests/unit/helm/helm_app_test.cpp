@@ -3,6 +3,7 @@
 #include <fhmsg/command_ack_t.hpp>
 #include <fhmsg/command_t.hpp>
 #include <fhmsg/desired_t.hpp>
+#include <fhmsg/helm_goal_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <gtest/gtest.h>
@@ -60,11 +61,13 @@ struct Recorder {
   std::vector<fhmsg::helm_state_t> states;
   std::vector<fhmsg::desired_t> desired;
   std::vector<fhmsg::nav_t> navs;
+  std::vector<fhmsg::helm_goal_t> goals;
 
   void on_ack(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::command_ack_t* m) { acks.push_back(*m); }
   void on_state(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::helm_state_t* m) { states.push_back(*m); }
   void on_desired(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::desired_t* m) { desired.push_back(*m); }
   void on_nav(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* m) { navs.push_back(*m); }
+  void on_goal(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::helm_goal_t* m) { goals.push_back(*m); }
 };
 
 class HelmAppHost : public ::testing::Test {
@@ -85,6 +88,7 @@ class HelmAppHost : public ::testing::Test {
     bus.subscribe("HELM_STATE", &Recorder::on_state, &rec_);
     bus.subscribe("DESIRED", &Recorder::on_desired, &rec_);
     bus.subscribe("NAV", &Recorder::on_nav, &rec_);
+    bus.subscribe("HELM_GOAL", &Recorder::on_goal, &rec_);
   }
 
   // Publishes a command on henry's bus and delivers it (and any acknowledgement) at once.
@@ -156,6 +160,35 @@ TEST_F(HelmAppHost, DeployIsAcknowledgedAndStartsTheSurvey) {
   EXPECT_DOUBLE_EQ(rec_.desired.back().speed, 2.0);
   // The first point (0,-50) is due south of the start (0,-20).
   EXPECT_NEAR(rec_.desired.back().heading, 180.0, 1.0);
+}
+
+TEST_F(HelmAppHost, GoalGoesOutOnChangeAndEverySecondForLateSubscribers) {
+  // HELM_GOAL is where the helm takes the vessel (the density app's goal): none before any
+  // behavior ran, then the survey's next point at once and at least once a mission second, and
+  // the same goal repeated while the helm is stopped.
+  build(kMission, true, false);
+  host_.run(2.0);
+  EXPECT_TRUE(rec_.goals.empty());
+  command("DEPLOY");
+  run_for(5.0);
+  ASSERT_FALSE(rec_.goals.empty());
+  const auto& first = rec_.goals.front();
+  EXPECT_EQ(first.vessel, "henry");
+  EXPECT_EQ(first.source, "survey");
+  EXPECT_TRUE(first.active);
+  EXPECT_DOUBLE_EQ(first.x, 0);
+  EXPECT_DOUBLE_EQ(first.y, -50);
+  for (size_t i = 1; i < rec_.goals.size(); ++i) {
+    const double gap = static_cast<double>(rec_.goals[i].utime - rec_.goals[i - 1].utime) * 1e-6;
+    EXPECT_LE(gap, 1.0 + 1e-9) << "goal " << i;
+  }
+  EXPECT_GE(rec_.goals.size(), 5u);
+  EXPECT_LE(rec_.goals.size(), 7u);  // not every iteration (4 Hz): on change and once a second
+  command("ALLSTOP");
+  const size_t before = rec_.goals.size();
+  run_for(3.0);
+  EXPECT_GE(rec_.goals.size(), before + 2);
+  EXPECT_EQ(rec_.goals.back().source, "survey");  // the last goal, repeated
 }
 
 TEST_F(HelmAppHost, CommandOfAnotherMissionIsIgnored) {

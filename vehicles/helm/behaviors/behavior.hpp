@@ -83,6 +83,9 @@ class Behavior {
   /// Hard limits that go with this iteration's objective (the helm's solver honours them across
   /// behaviors, ivp::Constraint); moved out, so call once after run().
   virtual std::vector<ivp::Constraint> take_constraints() { return {}; }
+  /// The point this behavior is taking the vessel to, while it runs (the waypoint's next point);
+  /// the helm publishes the first running behavior's on HELM_GOAL for apps that plan ahead.
+  virtual std::optional<geom::Vec2> goal() const { return std::nullopt; }
   /// Shapes to show; the helm publishes those that changed.
   virtual std::vector<Visual> visuals() const { return {}; }
   virtual int waypoints_reached() const { return 0; }

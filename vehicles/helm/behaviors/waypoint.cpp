@@ -76,6 +76,11 @@ std::vector<Visual> WaypointBehavior::visuals() const {
   return out;
 }
 
+std::optional<geom::Vec2> WaypointBehavior::goal() const {
+  if (!running_) return std::nullopt;
+  return engine_.next_point();
+}
+
 double WaypointBehavior::leg_speed() const {
   if (config_.leg_speeds.empty()) return engine_.params().speed;
   return config_.leg_speeds[static_cast<size_t>(engine_.index())];

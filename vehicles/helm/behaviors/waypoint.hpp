@@ -50,6 +50,7 @@ class WaypointBehavior : public Behavior {
   void on_idle() override;
   void status(std::vector<std::string>& lines) const override;
   std::vector<Visual> visuals() const override;
+  std::optional<geom::Vec2> goal() const override;
   int waypoints_reached() const override;
   /// The speed for the point being sought: leg_speeds[index] or speed.
   double leg_speed() const;
