@@ -1,7 +1,9 @@
 // The standard COLREGS encounter suite (tests/scenarios/support/colregs_suite.*): every geometry
 // with non-cooperative targets and with every vessel avoiding, judged per case on what a
 // mariner checks first. Prints the table the README shows (FOREHAND_SUITE_TABLE=FILE also writes
-// it as Markdown).
+// it as Markdown). FOREHAND_SUITE_DUMP=<case name> prints that case's ownship track once a second
+// (position, heading, the helm's desired heading, speed, range to each target), for looking into
+// a failure.
 
 #include <gtest/gtest.h>
 
