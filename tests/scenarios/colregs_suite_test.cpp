@@ -28,8 +28,6 @@ namespace {
 constexpr double kMinUtilCpa = 10;      // the thesis's min_util_cpa_dist
 constexpr double kCaptureRadius = 10;   // the suite's waypoint capture radius
 constexpr double kMaxOverhead = 0.15;   // path overhead allowed over the straight line
-constexpr double kAlterDeg = 5;         // a heading change larger than this is an alteration
-constexpr double kAlterSpeed = 0.8;     // ... and so is a speed below this fraction of cruise
 constexpr double kDuration = kSuiteDuration;
 
 struct CaseResult {
@@ -136,12 +134,12 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<Encou
     out.overhead = path / straight - 1;
     for (size_t i = 0; i < c.targets.size(); ++i) {
       const auto& t = r.tracks[i + 1];
-      if (c.targets[i].role == Role::overtaking && k < t.size() && t[k].pos.y() > own[k].pos.y() - 10) out.overtook = false;
+      if (c.targets[i].overtaken_by_ownship && k < t.size() && t[k].pos.y() > own[k].pos.y() - 10) out.overtook = false;
     }
     break;
   }
   for (const auto& t : c.targets) {
-    if (t.role == Role::overtaking && !out.goal) out.overtook = false;
+    if (t.overtaken_by_ownship && !out.goal) out.overtook = false;
   }
   // Manoeuvring is judged up to the goal (there the waypoint completes and the helm stops).
   std::vector<Sample> under_way;

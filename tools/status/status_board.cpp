@@ -35,11 +35,11 @@ MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp
     keys.insert(e.key());
     AppHealth a;
     a.app = e;
-    a.stale_after_s = stale_after_s;
     const auto it = b.apps.find(e.key());
     if (it != b.apps.end()) {
       a.heard = true;
       a.silent_s = b.now() - static_cast<double>(it->second.utime) * 1e-6;
+      a.stale = a.silent_s > stale_after_s;
     }
     h.apps.push_back(a);
   }

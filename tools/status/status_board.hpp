@@ -41,8 +41,8 @@ struct AppHealth {
   ExpectedApp app;
   bool heard = false;
   double silent_s = 0;  // mission seconds since its last APPCAST (when heard)
-  bool ok() const { return heard && silent_s <= stale_after_s; }
-  double stale_after_s = 0;
+  bool stale = false;   // heard, but silent for longer than the limit
+  bool ok() const { return heard && !stale; }
 };
 
 /// Health of every expected app: an app never heard, or silent for more than `stale_after_s`

@@ -243,6 +243,7 @@ void HelmApp::iterate(double now) {
   }
 
   const ivp::Decision d = error.empty() ? ivp::solve(domain_, objectives) : ivp::Decision{};
+  relaxed_ = d.relaxed;  // empty when there was no decision: nothing was relaxed this iteration
   if (!error.empty()) {
     allstop_ = "BehaviorError: " + error;
     publish_desired(now, 0, 0, true);
@@ -253,7 +254,6 @@ void HelmApp::iterate(double now) {
   } else {
     empty_iterations_ = 0;
     allstop_ = "clear";
-    relaxed_ = d.relaxed;
     publish_desired(now, d.course, d.speed, false);
   }
   for (const auto& verb : completions) apply(verb);

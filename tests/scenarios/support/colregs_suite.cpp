@@ -9,16 +9,15 @@ namespace {
 // Ownship reaches y at this time on its unaltered track.
 constexpr double own_time_at(double y) { return (y - kSuiteStartY) / kSuiteSpeed; }
 
-// A target crossing or meeting ownship's track; its role from its course (ownship heads north).
+// A target crossing or meeting ownship's track (the evaluator says which situation it is).
 SuiteTarget meeting(double course, double speed, double meet_y, double meet_x = 0) {
-  const Role role = course >= 165 && course <= 195 ? Role::headon : course > 195 ? Role::giveway : Role::standon;
-  return {course, speed, meet_y, meet_x, own_time_at(meet_y), role};
+  return {course, speed, meet_y, meet_x, own_time_at(meet_y), false};
 }
 
 // A target on ownship's own track line, northbound, at `speed`, level with ownship at time t.
 SuiteTarget same_track(double speed, double level_t) {
   const double y = kSuiteStartY + kSuiteSpeed * level_t;
-  return {0, speed, y, 0, level_t, speed < kSuiteSpeed ? Role::overtaking : Role::overtaken};
+  return {0, speed, y, 0, level_t, speed < kSuiteSpeed};
 }
 
 }  // namespace

@@ -17,16 +17,6 @@
 
 namespace forehand::scenario {
 
-/// Ownship's role towards one target, by the geometry (the suite's own labels, set per target).
-enum class Role {
-  headon,      // Rule 14: alter to starboard
-  giveway,     // Rules 15/16: crossing from starboard; alter to starboard or slow, pass astern
-  standon,     // Rule 17: crossing from port; hold course and speed
-  overtaking,  // Rule 13: ownship overtakes; keep clear on either side and complete the pass
-  overtaken,   // Rules 13/17: the target overtakes ownship; hold course and speed
-};
-
-
 /// One target: its course (deg) and speed (m/s), and where and when it would meet ownship's
 /// unaltered track (ownship is at (0, 2 t - 200) at time t).
 struct SuiteTarget {
@@ -35,7 +25,7 @@ struct SuiteTarget {
   double meet_y = 0;   // the target passes (meet_x, meet_y) at meet_t
   double meet_x = 0;
   double meet_t = 100;
-  Role role = Role::headon;
+  bool overtaken_by_ownship = false;  // a slower target on ownship's track: the pass must complete
 };
 
 struct SuiteCase {
