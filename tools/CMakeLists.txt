@@ -1,6 +1,6 @@
-# forehand_tools: run directories, the log reader, log summaries, encounter analysis, COLREGS
+# forehand_tools: run directories, log summaries, encounter analysis, COLREGS
 # evaluation, the launcher, batch experiments and the replay, shared by the CLI and tests.
-file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp logs/*.cpp encounters/*.cpp colregs/*.cpp
+file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp encounters/*.cpp colregs/*.cpp
   replay/*.cpp batch/*.cpp status/*.cpp)
 # The replay page template becomes a C++ string at build time (replay/embed_page.cmake).
 set(REPLAY_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/replay_page.cpp)

@@ -44,6 +44,14 @@ class App {
   virtual bool needs_fleet_link() const { return false; }
   virtual void set_fleet_link(FleetLink* /*link*/) {}
 
+  /// Restart into a run under way (process host, `--run-dir`): before the first iteration the
+  /// host hands the app every message its community's log holds on these channels, in log
+  /// order, through resume(), so it goes on where the process it replaces stopped (the
+  /// collision detector: its running totals, from its own ENCOUNTER events).
+  virtual std::vector<std::string> resume_channels() const { return {}; }
+  /// One logged message of a resume channel; returns false when it cannot be decoded.
+  virtual bool resume(const std::string& /*channel*/, const uint8_t* /*data*/, int /*size*/) { return true; }
+
   const std::string& node() const { return node_; }
 
  protected:

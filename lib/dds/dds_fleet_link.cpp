@@ -112,6 +112,7 @@ struct DdsFleetLink::Impl {
   std::atomic<int64_t> sent{0}, received{0};
 
   bool for_me(const fhdds_Envelope& e) const {
+    if (opt.monitor) return true;
     const std::string dest = text(e.destination);
     return text(e.origin) != opt.node && (dest == "all" || dest == opt.node);
   }
@@ -196,6 +197,7 @@ DdsFleetLink::~DdsFleetLink() {
 }
 
 void DdsFleetLink::send(const app::Envelope& e) {
+  if (impl_->opt.monitor) return;
   fhdds_Envelope msg{};
   msg.origin = const_cast<char*>(e.origin.c_str());
   msg.destination = const_cast<char*>(e.destination.c_str());
@@ -220,7 +222,8 @@ std::string DdsFleetLink::describe() const {
          std::to_string(impl_->sent.load()) + " sent, " + std::to_string(impl_->received.load()) + " received";
 }
 
-std::unique_ptr<app::FleetLink> make_link(const mission::Mission& m, const std::string& node) {
+namespace {
+DdsOptions mission_options(const mission::Mission& m, const std::string& node) {
   DdsOptions o;
   o.domain = m.dds_domain;
   o.mission_id = m.id;
@@ -231,6 +234,17 @@ std::unique_ptr<app::FleetLink> make_link(const mission::Mission& m, const std::
   while (std::getline(ss, p, ','))
     if (!p.empty()) peers.push_back(p);
   if (!peers.empty()) o.config = localhost_config(peers);
+  return o;
+}
+}  // namespace
+
+std::unique_ptr<app::FleetLink> make_link(const mission::Mission& m, const std::string& node) {
+  return std::make_unique<DdsFleetLink>(mission_options(m, node));
+}
+
+std::unique_ptr<app::FleetLink> make_monitor(const mission::Mission& m) {
+  DdsOptions o = mission_options(m, "monitor");
+  o.monitor = true;
   return std::make_unique<DdsFleetLink>(o);
 }
 

@@ -16,6 +16,8 @@ struct DdsOptions {
   std::string mission_id;         // the partition: two missions never see each other
   std::string node;               // this link's vessel name or "shoreside"
   std::string config;             // Cyclone XML; "" = localhost_config() unless CYCLONEDDS_URI is set
+  bool monitor = false;           // receive every envelope of the partition, whatever its destination
+                                  // (the launch's check for another mission); sends nothing
 };
 
 /// The localhost-only Cyclone configuration of PLATFORM.md (0 packets leave the host), with
@@ -40,5 +42,8 @@ class DdsFleetLink : public app::FleetLink {
 /// The DDS link of one process group of a mission: the mission's domain, its id as the
 /// partition, localhost-only discovery plus the mission's dds_peers.
 std::unique_ptr<app::FleetLink> make_link(const mission::Mission& m, const std::string& node);
+
+/// A monitor of that partition (DdsOptions::monitor): what every group of the mission id sends.
+std::unique_ptr<app::FleetLink> make_monitor(const mission::Mission& m);
 
 }  // namespace forehand::dds

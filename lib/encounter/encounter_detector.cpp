@@ -62,6 +62,16 @@ const char* to_string(EventClass c) {
   return "encounter";
 }
 
+bool parse_event_class(const std::string& text, EventClass& out) {
+  for (const EventClass c : {EventClass::encounter, EventClass::near_miss, EventClass::collision}) {
+    if (text == to_string(c)) {
+      out = c;
+      return true;
+    }
+  }
+  return false;
+}
+
 EventClass classify(const EncounterParams& p, double cpa) {
   if (cpa <= p.collision_range) return EventClass::collision;
   if (cpa <= p.near_miss_range) return EventClass::near_miss;
@@ -214,32 +224,38 @@ void EncounterDetector::rise(const std::string& a, const std::string& b, Pair& p
   }
 }
 
-void EncounterDetector::emit(const std::string& a, const std::string& b, const Low& low) {
-  if (low.range > params_.encounter_range) return;
-  const Event e{a, b, low.range, low.t, classify(params_, low.range), low.mid.x(), low.mid.y()};
+void add_to_totals(Totals& totals, const Event& e) {
   const auto count = [&](Tally& tally) {
     ++tally.count;
     tally.cpa_sum += e.cpa;
   };
-  count(totals_.events);
+  count(totals.events);
   switch (e.event_class) {
     case EventClass::encounter:
-      count(totals_.encounters);
+      count(totals.encounters);
       break;
     case EventClass::near_miss:
-      count(totals_.near_misses);
+      count(totals.near_misses);
       break;
     case EventClass::collision:
-      count(totals_.collisions);
-      if (!totals_.worst_collision || std::tie(e.cpa, e.t_cpa, e.a, e.b) < std::tie(totals_.worst_collision->cpa,
-                                                                                     totals_.worst_collision->t_cpa,
-                                                                                     totals_.worst_collision->a,
-                                                                                     totals_.worst_collision->b)) {
-        totals_.worst_collision = e;
+      count(totals.collisions);
+      if (!totals.worst_collision || std::tie(e.cpa, e.t_cpa, e.a, e.b) < std::tie(totals.worst_collision->cpa,
+                                                                                   totals.worst_collision->t_cpa,
+                                                                                   totals.worst_collision->a,
+                                                                                   totals.worst_collision->b)) {
+        totals.worst_collision = e;
       }
       break;
   }
+}
+
+void EncounterDetector::emit(const std::string& a, const std::string& b, const Low& low) {
+  if (low.range > params_.encounter_range) return;
+  const Event e{a, b, low.range, low.t, classify(params_, low.range), low.mid.x(), low.mid.y()};
+  add_to_totals(totals_, e);
   pending_.push_back(e);
 }
+
+void EncounterDetector::restore(const Event& e) { add_to_totals(totals_, e); }
 
 }  // namespace forehand::encounter

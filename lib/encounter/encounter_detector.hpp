@@ -83,6 +83,8 @@ enum class EventClass { encounter, near_miss, collision };
 
 /// "encounter", "near_miss" or "collision" (fhmsg::encounter_t.event_class).
 const char* to_string(EventClass c);
+/// The class named by to_string; false (out unchanged) for any other text.
+bool parse_event_class(const std::string& text, EventClass& out);
 
 /// collision when cpa <= collision_range, else near_miss when cpa <= near_miss_range, else
 /// encounter. Inclusive, as MOOS, so thresholds mean the same as in the thesis's tallies.
@@ -126,6 +128,9 @@ struct Totals {
   std::optional<Event> worst_collision;  // the collision with the smallest cpa (earliest on a tie)
 };
 
+/// Counts `e` into `totals` (its class's tally, every event's, the worst collision).
+void add_to_totals(Totals& totals, const Event& e);
+
 /// Pairwise CPA monitor over a stream of node reports. Not thread-safe.
 class EncounterDetector {
  public:
@@ -142,6 +147,9 @@ class EncounterDetector {
 
   const Totals& totals() const { return totals_; }
   const EncounterParams& params() const { return params_; }
+  /// Counts an event found earlier (by a detector this one replaces after a restart) into the
+  /// totals, without queueing it for take_events(): running totals go on where they were.
+  void restore(const Event& e);
 
  private:
   struct Sample {

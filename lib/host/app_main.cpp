@@ -9,6 +9,7 @@
 #include "host/cli_checks.hpp"
 #include "host/process_host.hpp"
 #include "mission/mission.hpp"
+#include "mission/mission_digest.hpp"
 
 namespace forehand::host {
 
@@ -35,7 +36,7 @@ int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory&
       "  " + exe + " missions/alpha.yaml --vessel henry --warp 10\n"
       "Every process of a run must get the same --wall0 and --warp to share mission time.\n"
       "Exit codes: 0 ok, 2 bad mission or arguments, 3 LCM bus could not be opened.");
-  std::string mission_file, vessel;
+  std::string mission_file, vessel, run_dir;
   double warp = 0, wall0 = 0, duration = std::numeric_limits<double>::infinity();
   bool example = false, interface = false;
   cli.add_option("mission", mission_file, "mission file (YAML)");
@@ -43,6 +44,7 @@ int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory&
   cli.add_option("--warp", warp, "time warp (default: the mission's warp)")->check(number_in(mission::Limits{0, 1000, true, false}));
   cli.add_option("--wall0", wall0, "wall-clock epoch seconds of mission time 0 (default: now)")->check(number_in(mission::Limits::above(0)));
   cli.add_option("--duration", duration, "stop at this mission time, seconds")->check(number_in(mission::Limits::above(0)));
+  cli.add_option("--run-dir", run_dir, "the launch's run directory: an app restarted by hand picks up its state from the run's logs there (the collision detector its totals)");
   cli.add_flag("--example", example, "print a valid configuration block and exit");
   cli.add_flag("--interface", interface, "print the channels in and out with sample values and exit");
   try {
@@ -93,6 +95,9 @@ int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory&
     opt.clock.warp = warp > 0 ? warp : m.warp;
     opt.clock.wall0 = wall0 > 0 ? wall0 : clock::WarpClock::wall_now();
     opt.duration = duration;
+    opt.sender.mission_id = m.id;
+    opt.sender.mission_digest = mission::mission_digest(m);
+    opt.run_dir = run_dir;
     return run_process(*a, opt);
   } catch (const mission::ConfigError& e) {
     std::cerr << exe << ": " << e.what() << "\n";

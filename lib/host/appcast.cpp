@@ -1,10 +1,18 @@
 #include "host/appcast.hpp"
 
+#include <unistd.h>
+
 #include "clock/clock.hpp"
 
 namespace forehand::host {
 
-fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now, AppStats& stats) {
+std::string this_process_source() {
+  char host[256] = {0};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+  return std::string(host[0] ? host : "localhost") + ":" + std::to_string(getpid());
+}
+
+fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now, AppStats& stats, const Sender& sender) {
   app::Report r;
   a.report(r);
   for (const auto& [channel, count] : bus.garbled_by_channel()) {
@@ -15,6 +23,9 @@ fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now
   m.app = a.kind();
   m.node = a.node();
   m.community = bus.community();
+  m.mission_id = sender.mission_id;
+  m.mission_digest = sender.mission_digest;
+  m.source = sender.source;
   m.rate_hz = a.rate_hz();
   const double span = now - stats.last_report_time;
   m.measured_hz = span > 0 ? static_cast<double>(stats.iterations - stats.iterations_at_last_report) / span : 0.0;

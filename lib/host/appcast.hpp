@@ -13,9 +13,20 @@ struct AppStats {
   double last_report_time = 0;
 };
 
+/// Who sends an APPCAST: the mission it belongs to and the sending process, so a listener can
+/// tell another mission on the same bus, and two senders of one vessel name, apart.
+struct Sender {
+  std::string mission_id;
+  std::string mission_digest;  // mission::mission_digest
+  std::string source;          // "host:pid", or "inprocess"
+};
+
+/// "hostname:pid" of this process.
+std::string this_process_source();
+
 /// Builds the APPCAST message for `a`: its report plus the host's counters and the bus's
 /// garbled-message counts (a warning per channel that received garbage).
-fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now, AppStats& stats);
+fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now, AppStats& stats, const Sender& sender);
 
 inline constexpr double kAppcastPeriod = 1.0;  // mission seconds between APPCAST messages
 

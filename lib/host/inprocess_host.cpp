@@ -120,6 +120,11 @@ void InProcessHost::tap_events(EventTap tap) {
   for (auto& c : communities_) c->tap = &tap_;
 }
 
+void InProcessHost::set_mission_identity(const std::string& mission_id, const std::string& mission_digest) {
+  sender_.mission_id = mission_id;
+  sender_.mission_digest = mission_digest;
+}
+
 void InProcessHost::set_appcast_period(double seconds) {
   if (started_) throw std::logic_error("set_appcast_period after run");
   const int64_t us = clock::to_utime(seconds) / 1000 * 1000;
@@ -183,7 +188,7 @@ void InProcessHost::run(double until, const std::function<void(double)>& progres
         ++s->stats.iterations;
       }
       if (clock_.utime % appcast_us == 0 && clock_.utime > 0) {
-        s->bus->publish("APPCAST", make_appcast(*s->app, *s->bus, t, s->stats));
+        s->bus->publish("APPCAST", make_appcast(*s->app, *s->bus, t, s->stats, sender_));
       }
     }
     if (first_step) {

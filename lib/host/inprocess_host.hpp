@@ -41,6 +41,8 @@ class InProcessHost {
   /// > 0). Batch runs use a longer period: nobody watches them live, and status text is costly.
   /// Call before run(); throws std::invalid_argument for a bad value.
   void set_appcast_period(double seconds);
+  /// The mission every APPCAST names (source is always "inprocess", so runs stay bit-identical).
+  void set_mission_identity(const std::string& mission_id, const std::string& mission_digest);
 
   /// Runs from the current time to mission time `until` (seconds). `progress` is called about
   /// once per simulated minute with the mission time.
@@ -72,6 +74,7 @@ class InProcessHost {
   std::vector<std::unique_ptr<Slot>> slots_;
   bool started_ = false;
   int64_t appcast_us_ = 0;  // 0 = kAppcastPeriod
+  Sender sender_{"", "", "inprocess"};
   EventTap tap_;
 };
 

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "host/appcast.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::host {
 
@@ -46,6 +47,25 @@ std::string udpm_failure_message(const std::string& url) {
           " (needs root or CAP_NET_ADMIN; 'scripts/setup.sh' does it when it may)";
 }
 
+ResumeResult resume_from_run_log(app::App& a, const std::string& log_path) {
+  ResumeResult out;
+  const std::vector<std::string> channels = a.resume_channels();
+  if (channels.empty()) return out;
+  logs::LogReader log(log_path);
+  if (!log.is_open()) return out;  // a run that has logged nothing yet: nothing to resume
+  while (const lcm::LogEvent* ev = log.next()) {
+    if (std::find(channels.begin(), channels.end(), ev->channel) == channels.end()) continue;
+    if (a.resume(ev->channel, static_cast<const uint8_t*>(ev->data), ev->datalen)) {
+      ++out.resumed;
+    } else {
+      ++out.undecodable;
+    }
+  }
+  // A live log's last event may be half written: that is its end for us, not damage to report.
+  if (log.damage() && log.damage()->offset + 4096 < log.size()) out.warning = log.damage_warning();
+  return out;
+}
+
 int run_process(app::App& a, const ProcessOptions& opt) {
   install_stop_handlers();
   lcm::LCM lcm(opt.url);
@@ -57,6 +77,18 @@ int run_process(app::App& a, const ProcessOptions& opt) {
   app::Bus bus(lcm, opt.community);
   bus.set_clock([clk] { return clk.now(); });
   a.attach(bus);
+  Sender sender = opt.sender;
+  if (sender.source.empty()) sender.source = this_process_source();
+  if (!opt.run_dir.empty()) {
+    const std::string log_path = opt.run_dir + "/logs/" + opt.community + ".lcmlog";
+    const ResumeResult r = resume_from_run_log(a, log_path);
+    if (r.resumed || r.undecodable) {
+      std::cerr << "forehand-" << a.kind() << ": resumed from " << log_path << ": " << r.resumed << " message(s)";
+      if (r.undecodable) std::cerr << ", " << r.undecodable << " undecodable (skipped)";
+      std::cerr << "\n";
+    }
+    if (!r.warning.empty()) std::cerr << "forehand-" << a.kind() << ": " << r.warning << "\n";
+  }
 
   const double period = 1.0 / a.rate_hz();
   AppStats stats;
@@ -77,7 +109,7 @@ int run_process(app::App& a, const ProcessOptions& opt) {
       if (next_iterate <= now) next_iterate = std::ceil(now / period) * period + period;
     }
     if (now >= next_appcast) {
-      bus.publish("APPCAST", make_appcast(a, bus, now, stats));
+      bus.publish("APPCAST", make_appcast(a, bus, now, stats, sender));
       next_appcast += kAppcastPeriod;
       if (next_appcast <= now) next_appcast = std::ceil(now / kAppcastPeriod) * kAppcastPeriod + kAppcastPeriod;
     }

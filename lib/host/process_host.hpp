@@ -7,6 +7,7 @@
 
 #include "app/app.hpp"
 #include "clock/clock.hpp"
+#include "host/appcast.hpp"
 
 namespace forehand::host {
 
@@ -15,12 +16,22 @@ struct ProcessOptions {
   std::string community;    // the community's name
   clock::WarpClock clock;
   double duration = std::numeric_limits<double>::infinity();  // mission seconds, then exit 0
+  Sender sender;            // stamped on every APPCAST (source: this process when empty)
+  std::string run_dir;      // the launch's run directory ("" = none): App::recover reads it
 };
 
 /// Exit codes of an app process.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitConfig = 2;   // bad mission file or arguments
 inline constexpr int kExitBus = 3;      // the LCM bus could not be opened
+
+struct ResumeResult {
+  int64_t resumed = 0, undecodable = 0;
+  std::string warning;  // damage in the log before its live tail
+};
+/// Hands `a` the messages of its resume_channels() that the log at `log_path` holds (App::resume);
+/// a missing log resumes nothing.
+ResumeResult resume_from_run_log(app::App& a, const std::string& log_path);
 
 /// Opens the bus (failing fast with the exact fix when multicast has no route), runs the app
 /// until SIGINT/SIGTERM or the duration, and returns the exit code.

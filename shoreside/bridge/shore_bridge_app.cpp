@@ -3,6 +3,7 @@
 #include <fhmsg/command_t.hpp>
 #include <fhmsg/relayed_report_t.hpp>
 
+#include "mission/mission_digest.hpp"
 #include "mission/yaml_fields.hpp"
 
 namespace forehand::shoreside {
@@ -17,11 +18,7 @@ std::vector<uint8_t> encode(const T& msg) {
 }  // namespace
 
 ShoreBridgeApp::ShoreBridgeApp(const mission::Mission& m, ShoreBridgeConfig config)
-    : App("shoreside"), config_(config), mission_id_(m.id) {
-  YAML::Emitter e;
-  e << m.root;
-  mission_text_ = e.c_str();
-}
+    : App("shoreside"), config_(config), mission_id_(m.id), mission_text_(mission::mission_text(m)) {}
 
 void ShoreBridgeApp::send(const std::string& to, const std::string& channel, app::Lane lane, std::vector<uint8_t> payload) {
   if (!link_) return;

@@ -1,8 +1,11 @@
 #include "shoreside/collisions/collisions_app.hpp"
 
+#include <fhmsg/appcast_t.hpp>
 #include <fhmsg/encounter_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 
+#include <cmath>
+#include <iostream>
 #include <sstream>
 
 #include "clock/clock.hpp"
@@ -41,9 +44,27 @@ void CollisionsApp::on_attach(app::Bus& bus) {
       ++rejected_;
     }
   });
+  bus.subscribe<fhmsg::appcast_t>("APPCAST", [this](const fhmsg::appcast_t& a) {
+    if (a.node != "shoreside") senders_.note(a.node + "/" + a.app, a.source, now_);
+  });
 }
 
-void CollisionsApp::iterate(double) {
+bool CollisionsApp::resume(const std::string&, const uint8_t* data, int size) {
+  fhmsg::encounter_t m;
+  if (m.decode(data, 0, size) != size || !std::isfinite(m.cpa)) return false;
+  encounter::Event e{m.a, m.b, m.cpa, static_cast<double>(m.utime) * 1e-6, encounter::EventClass::encounter, m.x, m.y};
+  if (!encounter::parse_event_class(m.event_class, e.event_class)) return false;
+  detector_.restore(e);
+  ++resumed_;
+  return true;
+}
+
+void CollisionsApp::iterate(double now) {
+  now_ = now;
+  conflicts_ = senders_.conflicts(now);
+  for (const auto& c : conflicts_) {
+    if (told_.insert(c.key).second) std::cerr << "forehand-collisions: WARNING: " << fleet::describe(c) << "\n";
+  }
   for (const auto& e : detector_.take_events()) {
     const auto& t = detector_.totals();
     fhmsg::encounter_t m;
@@ -72,6 +93,8 @@ void CollisionsApp::report(app::Report& out) const {
   out.lines.push_back(os.str());
   if (t.worst_collision) out.warnings.push_back("collision " + t.worst_collision->a + "/" + t.worst_collision->b);
   if (rejected_) out.warnings.push_back(std::to_string(rejected_) + " invalid node report(s) rejected");
+  if (resumed_) out.lines.push_back("totals resumed from the run's log: " + std::to_string(resumed_) + " earlier event(s)");
+  for (const auto& c : conflicts_) out.warnings.push_back(fleet::describe(c));
 }
 
 const app::AppInfo& CollisionsApp::info() {
@@ -79,7 +102,9 @@ const app::AppInfo& CollisionsApp::info() {
       "collisions",
       "uFldCollisionDetect",
       "encounter, near-miss and collision events between vessels",
-      {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20"}},
+      {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20"},
+       {"APPCAST", "fhmsg.appcast_t", "every app's status: two senders of one vessel's app at once is a warning",
+        "app=sim node=abe source=host:4242"}},
       {{"ENCOUNTER", "fhmsg.encounter_t", "one event per pass with CPA inside encounter_range, with running totals",
         "a=abe b=nelson cpa=12.4 event_class=encounter encounters=3"}},
       [](std::ostream& os) {

@@ -2,8 +2,11 @@
 // forehand-collisions (uFldCollisionDetect): pairwise encounter, near-miss and collision events
 // from every vessel's node reports, with the true CPA between successive reports.
 
+#include <set>
+
 #include "app/app.hpp"
 #include "encounter/encounter_detector.hpp"
+#include "fleet/sender_tracker.hpp"
 #include "mission/fields.hpp"
 
 namespace forehand::shoreside {
@@ -42,6 +45,11 @@ class CollisionsApp : public app::App {
   double rate_hz() const override { return config_.rate; }
   std::string kind() const override { return "collisions"; }
   void report(app::Report& out) const override;
+  /// After a restart (`--run-dir`): the totals go on from the run's ENCOUNTER events. A pass in
+  /// progress at the restart is counted once, when it ends (its track before the restart is lost,
+  /// so its CPA is the closest seen after it).
+  std::vector<std::string> resume_channels() const override { return {"ENCOUNTER"}; }
+  bool resume(const std::string& channel, const uint8_t* data, int size) override;
 
  protected:
   void on_attach(app::Bus& bus) override;
@@ -50,6 +58,12 @@ class CollisionsApp : public app::App {
   CollisionsConfig config_;
   encounter::EncounterDetector detector_;
   int64_t rejected_ = 0;
+  int64_t resumed_ = 0;
+  // Two processes sending as one vessel's app at once: that vessel's reports mix two tracks.
+  fleet::SenderTracker senders_;
+  std::vector<fleet::SenderConflict> conflicts_;
+  std::set<std::string> told_;  // conflicts already written to stderr
+  double now_ = 0;
 };
 
 }  // namespace forehand::shoreside

@@ -8,7 +8,8 @@ set +e; "$BIN/forehand" deploy --vessel henry "$M" --timeout 1 > "$WORK/none.txt
 [ "$rc" = 1 ] || fail "deploy with nothing launched: exit $rc, want 1"
 "$BIN/forehand" launch "$M" --warp 10 --duration 300 --out "$WORK/run" -q > /dev/null &
 launcher=$!
-sleep 2
+# launch.json is written once every process is started (after the launch's isolation check).
+wait_until 30 "launch.json written" test -s "$WORK/run/launch.json"
 "$BIN/forehand" deploy --vessel henry "$M" > "$WORK/deploy.txt" || fail "deploy: $(cat "$WORK/deploy.txt")"
 grep -q "henry: acknowledged DEPLOY, mode ACTIVE:SURVEYING" "$WORK/deploy.txt" || fail "no ack: $(cat "$WORK/deploy.txt")"
 set +e; "$BIN/forehand" deploy --vessel nobody "$M" 2> /dev/null; rc=$?; set -e

@@ -5,7 +5,8 @@
 source "$(dirname "$0")/lib.sh"
 in_own_netns "$@"
 launch_two_deployed 400
-sleep 4
+wait_until 30 "launch.json written" test -s "$L"
+sleep 2  # 20 mission seconds: every vessel heard by the shoreside
 pid_of() { json "$L" "[p['pid'] for p in j['processes'] if p['group']=='$1' and p['app']=='$2'][0]"; }
 argv_of() { json "$L" "' '.join(p['argv'] for p in j['processes'] if p['group']=='$1' and p['app']=='$2')"; }
 kill -KILL "$(pid_of alder bridge)"

@@ -6,7 +6,7 @@ in_own_netns "$@"
 M="$SRC/missions/fleet/two.yaml"
 "$BIN/forehand" launch "$M" --warp 10 --duration 300 --out "$WORK/run" -q > "$WORK/launch.txt" 2>&1 &
 launcher=$!
-sleep 3
+wait_until 30 "launch.json written" test -s "$WORK/run/launch.json"
 "$BIN/forehand" deploy "$M" --timeout 10 > /dev/null || fail "deploy"
 "$BIN/forehand-garble" "$M" 30 7 || fail "garble tool"
 sleep 3

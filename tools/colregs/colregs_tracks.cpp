@@ -7,7 +7,7 @@
 #include <cmath>
 #include <set>
 
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::tools::colregs {
 
@@ -26,7 +26,7 @@ struct Dropped {
 // `if_unreadable` then says what is done instead.
 template <class OnEvent>
 bool read_log(const fs::path& path, RunTracks& out, const std::string& if_unreadable, OnEvent on_event) {
-  LogReader log(path);
+  logs::LogReader log(path);
   while (const lcm::LogEvent* ev = log.next()) on_event(*ev);
   if (!log.readable()) {
     out.warnings.push_back(log.unreadable_reason() + if_unreadable);
@@ -40,7 +40,7 @@ bool read_log(const fs::path& path, RunTracks& out, const std::string& if_unread
 template <class Msg>
 void add_sample(const lcm::LogEvent& ev, std::map<std::string, std::vector<TrackPoint>>& wanted, Dropped& d) {
   Msg m;
-  if (!decode_event(ev, m)) {
+  if (!logs::decode_event(ev, m)) {
     ++d.garbled;
     return;
   }

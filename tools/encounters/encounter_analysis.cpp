@@ -7,7 +7,7 @@
 #include "mission/config_error.hpp"
 #include "mission/mission.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::tools::encounters {
 
@@ -69,7 +69,7 @@ void analyse_one(const std::string& input, const Options& o, Analysis& out) {
     collector = std::make_unique<LoggedEvents>();
   }
 
-  LogReader log(log_path);
+  logs::LogReader log(log_path);
   while (const lcm::LogEvent* ev = log.next()) collector->add(*ev);
   if (!log.readable()) {  // missing, or not an LCM log from its first byte
     out.errors.push_back(log.unreadable_reason());

@@ -9,7 +9,7 @@
 
 #include "clock/clock.hpp"
 #include "shoreside/fleet_report.hpp"
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::tools::encounters {
 
@@ -38,12 +38,12 @@ void EventCollector::keep(EventRow row) {
 void LoggedEvents::add(const lcm::LogEvent& ev) {
   if (ev.channel == "NODE_REPORT") {
     fhmsg::node_report_t r;
-    if (decode_event(ev, r)) vessels_.insert(r.name);
+    if (logs::decode_event(ev, r)) vessels_.insert(r.name);
     return;
   }
   if (ev.channel != "ENCOUNTER") return;
   fhmsg::encounter_t e;
-  if (!decode_event(ev, e)) {
+  if (!logs::decode_event(ev, e)) {
     ++bad_;
     return;
   }
@@ -55,7 +55,7 @@ RecomputedEvents::RecomputedEvents(encounter::EncounterParams params) : detector
 void RecomputedEvents::add(const lcm::LogEvent& ev) {
   if (ev.channel != "NODE_REPORT") return;
   fhmsg::node_report_t r;
-  if (!decode_event(ev, r)) {
+  if (!logs::decode_event(ev, r)) {
     ++bad_;
     return;
   }

@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <iostream>
 
 #include "host/cli_checks.hpp"
 #include "host/process_host.hpp"
 #include "tools/forehand/commands.hpp"
+#include "tools/forehand/launch_check.hpp"
 #include "tools/forehand/mission_args.hpp"
 #include "tools/launcher/launch.hpp"
 #include "tools/launcher/run_inprocess.hpp"
@@ -19,6 +21,7 @@ struct RunArgs {
   std::string out;
   bool quiet = false;
   std::vector<std::string> only;
+  double listen = 1.5;  // launch: wall seconds of the isolation check (0: none)
 };
 
 void add_common(CLI::App* sub, RunArgs& a) {
@@ -77,12 +80,20 @@ void add_launch(CLI::App& app, int& exit_code) {
   add_common(sub, *a);
   sub->add_option("--warp", a->warp, "time warp (default: the mission's warp)")->check(host::number_in(mission::Limits::between(0.01, 1000)));
   sub->add_option("--only", a->only, "start only these groups (shoreside and/or vessel names), e.g. to spread a mission over machines");
+  sub->add_option("--listen", a->listen,
+                  "wall seconds to listen on each bus and on the DDS partition for another mission before starting (0: no check)")
+      ->capture_default_str()
+      ->check(host::number_in(mission::Limits::between(0, 60)));
   sub->footer(
       "Starts lcm-logger per community, the shoreside group (forehand-shore-bridge, comms, collisions) and\n"
       "per vessel forehand-sim, -pid, -helm, -bridge, each group in its own process group; groups meet\n"
       "over Cyclone DDS. Stops everything on Ctrl-C, SIGTERM or the end of --duration.\n"
+      "First it listens (--listen) on the LCM bus of every group it starts and on the mission's DDS partition,\n"
+      "and refuses to start when another mission, another file with this id, or a running copy of one of its\n"
+      "groups is there: two missions on one bus or in one partition mix their vessels.\n"
       "Example:\n  forehand launch missions/alpha.yaml --warp 10 --duration 600\n"
-      "Exit codes: 0 ok, 1 an app died, 2 bad mission or arguments, 3 LCM multicast unavailable.");
+      "Exit codes: 0 ok, 1 an app died, 2 bad mission or arguments, or another mission is on its buses or\n"
+      "partition, 3 LCM multicast unavailable.");
   sub->callback([a, &exit_code] {
     auto m = load_checked(a->mission, a->duration, std::nullopt, a->warp);
     if (!m) {
@@ -96,6 +107,33 @@ void add_launch(CLI::App& app, int& exit_code) {
       exit_code = 3;
       return;
     }
+    for (const auto& g : a->only) {
+      if (g != "shoreside" && !m->find(g)) {
+        std::cerr << "forehand launch: --only " << g << ": no such group; allowed: shoreside or a vessel name\n";
+        exit_code = kUsage;
+        return;
+      }
+    }
+    if (a->listen > 0) {
+      std::vector<std::string> starts, groups{"shoreside"};
+      for (const auto& v : m->vessels) groups.push_back(v.name);
+      for (const auto& g : groups)
+        if (a->only.empty() || std::find(a->only.begin(), a->only.end(), g) != a->only.end()) starts.push_back(g);
+      if (!a->quiet) std::cerr << "forehand launch: checking that no other mission is on its buses or DDS partition (" << a->listen << " s)\n";
+      std::vector<std::string> problems;
+      try {
+        problems = check_isolation(*m, starts, a->listen);
+      } catch (const std::exception& e) {
+        std::cerr << "forehand launch: " << e.what() << "\n";
+        exit_code = 3;
+        return;
+      }
+      for (const auto& p : problems) std::cerr << "forehand launch: refusing to start: " << p << "\n";
+      if (!problems.empty()) {
+        exit_code = kUsage;
+        return;
+      }
+    }
     auto dir = make_dir(*a, *m, "process");
     if (!dir) {
       exit_code = kFailed;
@@ -105,13 +143,6 @@ void add_launch(CLI::App& app, int& exit_code) {
     opt.bin_dir = tools::executable_dir();
     opt.quiet = a->quiet;
     opt.only = a->only;
-    for (const auto& g : opt.only) {
-      if (g != "shoreside" && !m->find(g)) {
-        std::cerr << "forehand launch: --only " << g << ": no such group; allowed: shoreside or a vessel name\n";
-        exit_code = kUsage;
-        return;
-      }
-    }
     nlohmann::json s;
     exit_code = tools::launch(*m, a->mission, *dir, opt, &s);
     if (!s.is_null()) std::cout << tools::format_report(s) << "Run directory: " << dir->root.string() << "\n";

@@ -18,6 +18,7 @@
 #include "host/appcast.hpp"
 #include "host/cli_checks.hpp"
 #include "mission/config_error.hpp"
+#include "mission/mission_digest.hpp"
 #include "host/process_host.hpp"
 #include "tools/forehand/commands.hpp"
 #include "tools/forehand/mission_args.hpp"
@@ -52,7 +53,7 @@ struct Listener {
   }
   void on_appcast(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     fhmsg::appcast_t a;
-    if (decode(rbuf, a)) board.add(a);
+    if (decode(rbuf, a)) board.add(a, std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
   }
 };
 
@@ -122,6 +123,7 @@ int status(const StatusArgs& a) {
     std::cerr << "forehand status: " << e.what() << "\n";
     return kUsage;
   }
+  const tools::MissionIdentity identity{m->id, mission::mission_digest(*m)};
   Listener l;
   bus.subscribe("NODE_REPORT", &Listener::on_report, &l)->setQueueCapacity(10000);
   bus.subscribe("APPCAST", &Listener::on_appcast, &l)->setQueueCapacity(10000);
@@ -130,7 +132,7 @@ int status(const StatusArgs& a) {
     while (std::chrono::steady_clock::now() < until) bus.handleTimeout(20);
     if (a.watch) std::printf("\033[H\033[2J");
     const bool narrow = a.watch && terminal_columns() < kNarrow;
-    print(l.board, *m, tools::mission_health(l.board, expected, a.stale), a.verbose, a.vessels_only || narrow);
+    print(l.board, *m, tools::mission_health(l.board, expected, a.stale, identity), a.verbose, a.vessels_only || narrow);
     std::fflush(stdout);
   } while (a.watch && !host::stop_requested());
   return l.board.vessels.empty() ? kFailed : kOk;
@@ -151,7 +153,9 @@ void add_status(CLI::App& app, int& exit_code) {
       ->check(host::number_in(mission::Limits::between(1, 3600)));
   sub->footer("Every app the mission runs (the shoreside's and each vessel's apps:) is checked: one never heard,\n"
               "or silent for more than --stale mission seconds, is a WARNING line, and a vessel whose helm is\n"
-              "silent shows its mode as '(stale)'.\n"
+              "silent shows its mode as '(stale)'. APPCASTs of another mission (another id, or another file\n"
+              "with this id) and two processes sending as one app at once (two launches of a vessel name) are\n"
+              "WARNING lines too.\n"
               "Example:\n  forehand status missions/fleet/five.yaml --watch\n"
               "Exit codes: 0 vessels heard, 1 nothing heard (is the mission launched?), 2 usage error.");
   sub->callback([a, &exit_code] {

@@ -170,7 +170,9 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
     for (const auto* info : apps) {
       Child c{group_name, info->kind, -1, true, 0, dir.apps() / (group_name + "_" + info->kind + ".log"), -1, {}};
       std::vector<std::string> argv{(opt.bin_dir / ("forehand-" + info->kind)).string(), mission_path.string(),
-                                    "--warp", warp_text, "--wall0", wall0_text, "--duration", deadline_text};
+                                    "--warp", warp_text, "--wall0", wall0_text, "--duration", deadline_text,
+                                    // An app restarted by hand with this argv picks its state up from the run's logs.
+                                    "--run-dir", fs::absolute(dir.root).string()};
       if (!info->shoreside) argv.insert(argv.end(), {"--vessel", group_name});
       c.pid = spawn(argv, c.output, group);
       c.argv = argv;

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "host/inprocess_host.hpp"
+#include "mission/mission_digest.hpp"
 #include "tools/summary/summary.hpp"
 #include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
@@ -12,6 +13,7 @@
 namespace forehand::tools {
 
 void add_mission_apps(host::InProcessHost& h, const mission::Mission& m) {
+  h.set_mission_identity(m.id, mission::mission_digest(m));
   h.add_community("shoreside");
   const mission::VesselSpec shore = mission::shoreside_spec(m);
   for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));

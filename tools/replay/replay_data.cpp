@@ -12,7 +12,7 @@
 #include <set>
 
 #include "mission/mission.hpp"
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::replay {
 
@@ -127,7 +127,7 @@ std::string read_host(const fs::path& summary, ReplayData& d) {
 // and adds one warning for what was wrong (naming the file).
 template <class OnEvent>
 void read_whole_log(const fs::path& path, ReplayData& d, const std::string& if_unopened, OnEvent on_event) {
-  tools::LogReader log(path);
+  logs::LogReader log(path);
   if (!log.is_open()) {
     d.warnings.push_back(log.unreadable_reason() + if_unopened);
     return;
@@ -149,7 +149,7 @@ int64_t read_vessel_log(const fs::path& path, const Window& w, Track& track, Pol
   read_whole_log(path, d, "", [&](const lcm::LogEvent& ev) {
     if (ev.channel == "NAV") {
       fhmsg::nav_t n;
-      if (!tools::decode_event(ev, n)) {
+      if (!logs::decode_event(ev, n)) {
         ++garbled;
         return;
       }
@@ -160,7 +160,7 @@ int64_t read_vessel_log(const fs::path& path, const Window& w, Track& track, Pol
       track.poses.push_back({t, n.x, n.y, n.heading, n.speed});
     } else if (ev.channel == "VISUAL") {
       fhmsg::visual_t v;
-      if (!tools::decode_event(ev, v) || v.kind != "polygon" || !v.active) return;
+      if (!logs::decode_event(ev, v) || v.kind != "polygon" || !v.active) return;
       Polygon p{v.label, "VISUAL " + v.vessel + "/" + v.source, {}};
       const size_t n = std::min({static_cast<size_t>(std::max(0, v.n)), v.xs.size(), v.ys.size()});
       for (size_t i = 0; i < n; ++i) p.points.emplace_back(v.xs[i], v.ys[i]);
@@ -182,7 +182,7 @@ void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::str
       logged.add(ev);
     } else if (ev.channel == "NODE_REPORT") {
       fhmsg::node_report_t n;
-      if (!tools::decode_event(ev, n)) {
+      if (!logs::decode_event(ev, n)) {
         ++garbled;
         return;
       }

@@ -23,12 +23,18 @@ void StatusBoard::add(const fhmsg::node_report_t& r) {
   newest = std::max(newest, r.utime);
 }
 
-void StatusBoard::add(const fhmsg::appcast_t& a) {
-  apps[a.node + "/" + a.app] = a;
+void StatusBoard::add(const fhmsg::appcast_t& a) { add(a, static_cast<double>(a.utime) * 1e-6); }
+
+void StatusBoard::add(const fhmsg::appcast_t& a, double received) {
+  const std::string key = a.node + "/" + a.app;
+  apps[key] = a;
   newest = std::max(newest, a.utime);
+  senders.note(key, a.source, received);
+  last_received = std::max(last_received, received);
 }
 
-MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp>& expected, double stale_after_s) {
+MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp>& expected, double stale_after_s,
+                             const MissionIdentity& identity) {
   MissionHealth h;
   std::set<std::string> keys;
   for (const auto& e : expected) {
@@ -45,7 +51,16 @@ MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp
   }
   for (const auto& [key, a] : b.apps) {
     if (!keys.count(key)) h.strays.push_back(key);
+    // An app of a build before mission ids were stamped says nothing: no judgement.
+    if (identity.id.empty() || a.mission_id.empty()) continue;
+    if (a.mission_id != identity.id) {
+      h.foreign.push_back(key + ": APPCAST of mission '" + a.mission_id + "', not '" + identity.id + "'");
+    } else if (!identity.digest.empty() && !a.mission_digest.empty() && a.mission_digest != identity.digest) {
+      h.foreign.push_back(key + ": runs another mission file with the id '" + a.mission_id + "' (digest " + a.mission_digest +
+                          ", this file " + identity.digest + ")");
+    }
   }
+  h.conflicts = b.senders.conflicts(b.last_received);
   return h;
 }
 
@@ -65,6 +80,8 @@ std::vector<std::string> MissionHealth::warnings() const {
     out.push_back(os.str());
   }
   for (const auto& s : strays) out.push_back(s + ": heard, but the mission runs no such app (another mission on this port?)");
+  for (const auto& f : foreign) out.push_back(f);
+  for (const auto& c : conflicts) out.push_back(fleet::describe(c));
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "fleet/sender_tracker.hpp"
 #include "mission/mission.hpp"
 
 namespace forehand::tools {
@@ -30,10 +31,21 @@ struct StatusBoard {
   std::map<std::string, fhmsg::appcast_t> apps;         // by "node/app"
   int64_t newest = 0;  // newest utime heard, microseconds of mission time
   int64_t garbled = 0;
+  fleet::SenderTracker senders;  // by "node/app", on the listener's clock
+  double last_received = 0;      // the listener's clock at the last add, seconds
 
   void add(const fhmsg::node_report_t& r);
+  /// `received`: the listener's clock (e.g. wall seconds) when `a` arrived, for telling two
+  /// senders apart; without it the APPCAST's own mission time stands in.
   void add(const fhmsg::appcast_t& a);
+  void add(const fhmsg::appcast_t& a, double received);
   double now() const { return static_cast<double>(newest) * 1e-6; }
+};
+
+/// The mission a listener belongs to: APPCASTs naming another id or another digest of the same id
+/// come from another mission.
+struct MissionIdentity {
+  std::string id, digest;
 };
 
 /// One app's standing against the mission.
@@ -51,12 +63,16 @@ struct AppHealth {
 struct MissionHealth {
   std::vector<AppHealth> apps;
   std::vector<std::string> strays;  // "node/app" keys
+  std::vector<std::string> foreign;  // "alder/sim: mission 'x'" for APPCASTs of another mission
+  std::vector<fleet::SenderConflict> conflicts;  // two senders of one app at once
   /// Human lines, one per problem: "alder/helm: silent for 12.5 s (dead or hung?)", ...
   std::vector<std::string> warnings() const;
   /// True when the vessel's helm is not ok: the mode its node report carries is stale.
   bool helm_stale(const std::string& vessel) const;
 };
 
-MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp>& expected, double stale_after_s);
+/// `identity` empty: mission ids and digests are not checked.
+MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp>& expected, double stale_after_s,
+                             const MissionIdentity& identity = {});
 
 }  // namespace forehand::tools

@@ -14,7 +14,7 @@
 
 #include "tools/encounters/encounter_events.hpp"
 #include "tools/encounters/encounter_report.hpp"
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::tools {
 
@@ -49,7 +49,7 @@ struct RateTally {
 void tally_rate(const lcm::LogEvent& ev, std::map<std::string, RateTally>& rates) {
   if (ev.channel != "APPCAST") return;
   fhmsg::appcast_t a;
-  if (!decode_event(ev, a) || a.utime < 5'000'000 || !(a.rate_hz > 0)) return;
+  if (!logs::decode_event(ev, a) || a.utime < 5'000'000 || !(a.rate_hz > 0)) return;
   RateTally& r = rates[a.node + "/" + a.app];
   r.rate = a.rate_hz;
   const double ratio = a.measured_hz / a.rate_hz;
@@ -61,7 +61,7 @@ void tally_rate(const lcm::LogEvent& ev, std::map<std::string, RateTally>& rates
 void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTally& t) {
   if (ev.channel == "NAV") {
     fhmsg::nav_t n;
-    if (!decode_event(ev, n) || n.name != vessel) return;
+    if (!logs::decode_event(ev, n) || n.name != vessel) return;
     if (t.have_nav) t.distance += std::hypot(n.x - t.last_x, n.y - t.last_y);
     t.last_x = n.x;
     t.last_y = n.y;
@@ -71,12 +71,12 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
     t.final = n;
   } else if (ev.channel == "NODE_REPORT") {
     fhmsg::node_report_t r;
-    if (!decode_event(ev, r) || r.name == vessel) return;
+    if (!logs::decode_event(ev, r) || r.name == vessel) return;
     ++t.heard[r.name];
     if (t.have_nav) t.max_heard_range = std::max(t.max_heard_range, std::hypot(r.x - t.last_x, r.y - t.last_y));
   } else if (ev.channel == "HELM_STATE") {
     fhmsg::helm_state_t h;
-    if (!decode_event(ev, h)) return;
+    if (!logs::decode_event(ev, h)) return;
     t.helm = h;
     t.have_helm = true;
     for (; t.captured < h.waypoints_captured; ++t.captured) t.capture_times.push_back(static_cast<double>(h.utime) * 1e-6);
@@ -92,7 +92,7 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
 // `missing_is_warning`; a damaged one always, with where the damage starts.
 template <class F>
 void read_log(const std::filesystem::path& path, bool missing_is_warning, nlohmann::json& warnings, F&& each) {
-  LogReader log(path);
+  logs::LogReader log(path);
   if (!log.is_open()) {
     if (missing_is_warning || std::filesystem::exists(path)) warnings.push_back(path.string() + ": " + log.open_error());
     return;

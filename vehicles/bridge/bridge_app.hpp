@@ -2,6 +2,9 @@
 // forehand-bridge (pShare toward the shoreside): the vessel group's only door to the fleet.
 // Forwards NODE_REPORT_LOCAL, COMMAND_ACK and APPCAST to the shoreside, and publishes what
 // the shoreside sends (relayed NODE_REPORTs of other vessels, COMMANDs) on the vessel's bus.
+// The shoreside's MISSION (sent reliable and transient-local, so a vessel group started late gets
+// it too) is checked against the vessel's own mission file: another file with the same id is a
+// warning, the one way two missions can still meet once each launch has checked its buses.
 
 #include "app/app.hpp"
 #include "mission/fields.hpp"
@@ -20,7 +23,8 @@ void visit(V& v, BridgeConfig& c) {
 
 class BridgeApp : public app::App {
  public:
-  BridgeApp(const mission::VesselSpec& vessel, BridgeConfig config);
+  /// `mission_digest`: mission::mission_digest of the vessel's mission, to check the shoreside's by.
+  BridgeApp(const mission::VesselSpec& vessel, BridgeConfig config, std::string mission_digest = "");
   static const app::AppInfo& info();
 
   void iterate(double now) override;
@@ -35,11 +39,14 @@ class BridgeApp : public app::App {
 
  private:
   void forward(const std::string& channel, app::Lane lane, const uint8_t* data, int size);
+  void check_mission(const std::vector<uint8_t>& text);
 
   BridgeConfig config_;
   app::FleetLink* link_ = nullptr;
   int64_t out_ = 0, in_ = 0;
   double last_inbound_ = -1;
+  std::string mission_digest_;
+  std::string shore_digest_;  // digest of the shoreside's MISSION text, once heard
 };
 
 }  // namespace forehand::vehicles

@@ -16,13 +16,13 @@
 
 #include <unistd.h>
 
-#include "unit/tools/logs/log_writer.hpp"
+#include "unit/log/log_writer.hpp"
 
 namespace forehand::replay::testing {
 
 namespace fs = std::filesystem;
 
-using tools::test_logs::LogWriter;
+using logs::test_logs::LogWriter;
 
 inline int64_t utime(double t) { return static_cast<int64_t>(t * 1e6 + 0.5); }
 

@@ -19,13 +19,13 @@
 #include "geom/angles.hpp"
 #include "tools/batch/run_row.hpp"
 #include "tools/colregs/colregs_report.hpp"
-#include "unit/tools/logs/log_writer.hpp"
+#include "unit/log/log_writer.hpp"
 
 namespace forehand::tools::colregs {
 namespace {
 
 namespace fs = std::filesystem;
-using test_logs::LogWriter;
+using logs::test_logs::LogWriter;
 
 fs::path scratch(const std::string& name) {
   const auto p = fs::path(::testing::TempDir()) / ("forehand_colregs_" + std::to_string(::getpid()) + "_" + name);

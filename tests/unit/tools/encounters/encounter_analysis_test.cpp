@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "tools/encounters/encounter_report.hpp"
-#include "unit/tools/logs/log_writer.hpp"
+#include "unit/log/log_writer.hpp"
 
 namespace forehand::tools::encounters {
 namespace {
@@ -25,7 +25,7 @@ fs::path scratch(const std::string& name) {
   return fs::path(::testing::TempDir()) / ("forehand_encounters_" + std::to_string(::getpid()) + "_" + name);
 }
 
-using test_logs::LogWriter;
+using logs::test_logs::LogWriter;
 
 fhmsg::encounter_t encounter(double t, const std::string& a, const std::string& b, double cpa, const std::string& cls) {
   fhmsg::encounter_t e{};

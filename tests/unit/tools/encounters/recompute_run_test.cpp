@@ -12,7 +12,7 @@
 #include "tools/encounters/encounter_analysis.hpp"
 #include "tools/encounters/encounter_report.hpp"
 #include "tools/launcher/run_inprocess.hpp"
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 namespace forehand::tools::encounters {
 namespace {
@@ -107,7 +107,7 @@ TEST_F(EncountersOfARun, ALogCutInTheMiddleOfAnEventKeepsEverythingBeforeIt) {
   // The log order of ENCOUNTER events is the order the app published them: by time here.
   std::vector<std::pair<int64_t, int64_t>> spans;  // start, size of each ENCOUNTER event
   {
-    LogReader r(cut);
+    logs::LogReader r(cut);
     while (const lcm::LogEvent* ev = r.next())
       if (ev->channel == "ENCOUNTER") spans.emplace_back(r.last_offset(), static_cast<int64_t>(28 + ev->channel.size()) + ev->datalen);
   }

@@ -77,5 +77,52 @@ TEST(StatusBoard, EverythingFreshIsQuiet) {
   EXPECT_FALSE(h.helm_stale("alder"));
 }
 
+fhmsg::appcast_t from(const std::string& node, const std::string& app, double t, const std::string& source,
+                      const std::string& id = "st", const std::string& digest = "d1") {
+  fhmsg::appcast_t a = cast(node, app, t);
+  a.source = source;
+  a.mission_id = id;
+  a.mission_digest = digest;
+  return a;
+}
+
+TEST(StatusBoard, AppcastsOfAnotherMissionOrFileAreWarnings) {
+  const auto m = mission::parse_mission(kMission, "st.yaml");
+  const auto expected = expected_apps(m);
+  StatusBoard b;
+  for (const auto& e : expected) b.add(from(e.node, e.kind, 100, "h:1"));
+  b.add(from("alder", "sim", 100, "h:1", "other"));        // another mission id on this bus
+  b.add(from("birch", "sim", 100, "h:1", "st", "d2"));     // the same id, another file
+  b.add(from("birch", "helm", 100, "h:1", "", ""));       // an older build: says nothing
+  const auto w = mission_health(b, expected, 5, {"st", "d1"}).warnings();
+  EXPECT_TRUE(has(w, "alder/sim: APPCAST of mission 'other', not 'st'"));
+  EXPECT_TRUE(has(w, "birch/sim: runs another mission file with the id 'st' (digest d2, this file d1)"));
+  EXPECT_EQ(w.size(), 2u);
+  // Without an identity to check against, nothing is judged.
+  EXPECT_TRUE(mission_health(b, expected, 5).warnings().empty());
+}
+
+TEST(StatusBoard, TwoSendersOfOneAppAtOnceAreAWarningARestartIsNot) {
+  const auto m = mission::parse_mission(kMission, "st.yaml");
+  const auto expected = expected_apps(m);
+  StatusBoard b;
+  for (double t = 0; t <= 10; t += 1) {
+    for (const auto& e : expected) b.add(from(e.node, e.kind, t, "h:" + e.key()), t);
+  }
+  // alder's helm restarted at 11 s: a new pid after the old one went quiet.
+  for (double t = 11; t <= 14; t += 1) b.add(from("alder", "helm", t, "h:new-helm"), t);
+  EXPECT_TRUE(mission_health(b, expected, 5, {"st", "d1"}).conflicts.empty());
+  // Another launch's birch starts sending beside ours.
+  for (double t = 11; t <= 14; t += 1) {
+    b.add(from("birch", "sim", t, "h:birch/sim"), t);
+    b.add(from("birch", "sim", t + 0.5, "h:second-birch"), t + 0.5);
+  }
+  const auto h = mission_health(b, expected, 5, {"st", "d1"});
+  ASSERT_EQ(h.conflicts.size(), 1u);
+  EXPECT_EQ(h.conflicts[0].key, "birch/sim");
+  EXPECT_EQ(h.conflicts[0].sources, (std::vector<std::string>{"h:birch/sim", "h:second-birch"}));
+  EXPECT_TRUE(has(h.warnings(), "birch/sim: 2 senders at once (h:birch/sim, h:second-birch)"));
+}
+
 }  // namespace
 }  // namespace forehand::tools

@@ -1,6 +1,6 @@
 // LogReader on real LCM log files written here with lcm::LogFile: intact, cut short at every
 // kind of place, overwritten with garbage, empty, missing.
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace forehand::tools {
+namespace forehand::logs {
 namespace {
 
 namespace fs = std::filesystem;
@@ -314,4 +314,4 @@ TEST(LogReader, AMissingFileOrADirectoryIsNotOpen) {
 }
 
 }  // namespace
-}  // namespace forehand::tools
+}  // namespace forehand::logs

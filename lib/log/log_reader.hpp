@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace forehand::tools {
+namespace forehand::logs {
 
 /// Where and why a log stops being readable.
 struct LogDamage {
@@ -109,4 +109,4 @@ bool decode_event(const lcm::LogEvent& ev, T& out) {
   return out.decode(ev.data, 0, ev.datalen) == ev.datalen;
 }
 
-}  // namespace forehand::tools
+}  // namespace forehand::logs

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "tools/logs/log_reader.hpp"
-#include "unit/tools/logs/log_writer.hpp"
+#include "log/log_reader.hpp"
+#include "unit/log/log_writer.hpp"
 
-namespace forehand::tools {
+namespace forehand::logs {
 namespace {
 
 namespace fs = std::filesystem;
@@ -102,4 +102,4 @@ TEST(LogReaderFuzz, MutatedLogsAreReadToTheEndWithinTheFile) {
 }
 
 }  // namespace
-}  // namespace forehand::tools
+}  // namespace forehand::logs

@@ -1,4 +1,4 @@
-#include "tools/logs/log_reader.hpp"
+#include "log/log_reader.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <system_error>
 
-namespace forehand::tools {
+namespace forehand::logs {
 
 namespace {
 
@@ -229,4 +229,4 @@ std::string LogReader::unreadable_reason() const {
   return {};
 }
 
-}  // namespace forehand::tools
+}  // namespace forehand::logs

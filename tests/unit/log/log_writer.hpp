@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace forehand::tools::test_logs {
+namespace forehand::logs::test_logs {
 
 class LogWriter {
  public:
@@ -44,4 +44,4 @@ class LogWriter {
   int64_t n_ = 0;
 };
 
-}  // namespace forehand::tools::test_logs
+}  // namespace forehand::logs::test_logs
