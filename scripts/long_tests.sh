@@ -4,6 +4,6 @@
 #   scripts/long_tests.sh            build, then run every "long" test
 set -euo pipefail
 cd "$(dirname "$0")/.."
-FOREHAND_WERROR=ON scripts/setup.sh
+scripts/setup.sh
 cd build
 ctest --output-on-failure -j2 -L long "$@"

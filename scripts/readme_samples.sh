@@ -39,6 +39,8 @@ sample recomputed "the same run, recomputed with 40 / 10 / 3" \
 sample own_ranges "the same run, recomputed with its own ranges 70 / 15 / 5" \
   "$F" encounters "$R" --encounter-range 70 --near-miss-range 15 --collision-range 5
 sample terse "terse, ownship only" "$F" encounters "$R" --ownship nelson --terse
+sample log_info "the channels of its shoreside log" "$F" log info "$R/logs/shoreside.lcmlog"
+sample log_csv "its encounter events as CSV (first lines)" "$F" log csv "$R/logs/shoreside.lcmlog" ENCOUNTER --fields a,b,cpa,event_class
 [ "$check" = 1 ] || exit 0
 
 # The README's block after "Thesis batch 6, density group, 900 s" is the logged tally line for
@@ -65,6 +67,16 @@ for line in recomputed:
 report = lambda name: [l for l in got(name).splitlines()[2:] if not l.startswith("Recomputed from")]
 if report("own_ranges") != report("logged"):
     problems.append("recomputing with the run's own ranges does not reproduce the logged tally")
+m = re.search(r"^The channels of runs/b6's shoreside log.*?\n```\n(.*?)```", readme, re.S | re.M)
+if not m:
+    problems.append("README.md has no block after 'The channels of runs/b6's shoreside log'")
+elif m.group(1) != got("log_info"):
+    problems.append("the log info sample differs:\n--- README.md\n" + m.group(1) + "--- forehand log info\n" + got("log_info"))
+m = re.search(r"^Its encounter events as CSV.*?\n```\n(.*?)```", readme, re.S | re.M)
+if not m:
+    problems.append("README.md has no block after 'Its encounter events as CSV'")
+elif not got("log_csv").startswith(m.group(1)):
+    problems.append("the log csv sample is not how the CSV starts:\n--- README.md\n" + m.group(1) + "--- forehand log csv\n" + got("log_csv")[:400])
 terse = got("terse").strip()
 if f"--ownship nelson --terse # {terse} " not in text:
     problems.append(f"README.md's --terse example does not say {terse}")

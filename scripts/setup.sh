@@ -3,7 +3,10 @@
 # installs nothing and rebuilds only what changed.
 #   scripts/setup.sh            install + build everything into build/
 #   scripts/setup.sh apps       install + build only these CMake targets (the demo: forehand and its apps)
-#   FOREHAND_WERROR=ON scripts/setup.sh   (CI) warnings are errors
+# One configuration for every script (the demo, the tests, the benchmarks): RelWithDebInfo with
+# warnings as errors, so switching between them never reconfigures and rebuilds the tree.
+#   FOREHAND_WERROR=OFF scripts/setup.sh  a compiler newer than Debian 12's may warn where g++ 12
+#                                          does not; this builds anyway (and reconfigures once)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -33,7 +36,7 @@ if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
   fi
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOREHAND_WERROR="${FOREHAND_WERROR:-OFF}" >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOREHAND_WERROR="${FOREHAND_WERROR:-ON}" >/dev/null
 # With targets, only those: a full build (every test and benchmark) takes over 30 minutes on a
 # loaded 2-core machine, the demo's targets a fraction of that.
 targets=()

@@ -3,6 +3,6 @@
 # (label "long": scripts/long_tests.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-FOREHAND_WERROR=ON scripts/setup.sh
+scripts/setup.sh
 cd build
 ctest --output-on-failure -j2 -LE long "$@"

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       "  forehand colregs runs/alpha1                           # COLREGS evaluation of every encounter\n"
       "  forehand replay runs/alpha1 -o alpha1.html             # self-contained HTML replay of a run\n"
       "  forehand batch missions/experiments/batch6.yaml -j 2   # an experiment's runs, with statistics\n"
+      "  forehand log info runs/alpha1                          # channels of every log (like alogscan); csv, clip, grep\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
   int exit_code = forehand::cli::kOk;
   forehand::cli::add_run(app, exit_code);
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   forehand::cli::add_replay(app, exit_code);
   forehand::cli::add_batch(app, exit_code);
   forehand::cli::add_stop(app, exit_code);
+  forehand::cli::add_log(app, exit_code);
   // CLI11 would say only that an argument was not expected; name the subcommand and the choices.
   const auto subcommands = app.get_subcommands({});
   if (argc > 1 && argv[1][0] != '-' &&
