@@ -128,7 +128,7 @@ vessels:
         r.y = contacts[i].pos.y();
         r.heading = contacts[i].heading;
         r.speed = contacts[i].speed;
-        h.lcm("nelson").publish("NODE_REPORT", &r);
+        h.bus("nelson").publish("NODE_REPORT", r);
       }
       h.run(k * 0.5);
     }

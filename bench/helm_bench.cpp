@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "app/lcm_bus.hpp"
 #include "app/bus.hpp"
 #include "clock/clock.hpp"
 #include "host/allocator.hpp"
@@ -46,7 +47,7 @@ vessels:
 
 struct Bench {
   lcm::LCM lcm{"memq://"};
-  app::Bus bus{lcm, "nelson"};
+  app::LcmBus bus{lcm, "nelson"};
   mission::Mission m;
   std::unique_ptr<app::App> helm;
   double now = 10;

@@ -1,8 +1,11 @@
 #pragma once
-// An app's view of its community: typed publish and subscribe over one LCM bus.
-// The same class serves both hosts: only the LCM URL behind it differs (udpm:// or memq://).
-
-#include <lcm/lcm-cpp.hpp>
+// An app's view of its community: typed publish and subscribe of LCM-encoded messages. The
+// interface is the same for every host; what carries the bytes differs:
+//   LcmBus   (lcm_bus.hpp)    an lcm::LCM - udpm:// for the process host (memq:// kept for comparison)
+//   LocalBus (local_bus.hpp)  the in-process host's FIFO per community, no LCM at all
+//   MockBus  (tests/unit/support/mock_bus.hpp)  app unit tests, no host at all
+// Encoded bytes flow on every one, so logs, garbled-message counting and "the same encode and
+// decode on both hosts" hold whichever carries them.
 
 #include <cstdint>
 #include <functional>
@@ -15,9 +18,7 @@ namespace forehand::app {
 
 class Bus {
  public:
-  /// `lcm` must outlive the Bus. `community` names the bus in reports and errors.
-  Bus(lcm::LCM& lcm, std::string community);
-  ~Bus();
+  virtual ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
@@ -27,20 +28,13 @@ class Bus {
     const int n = msg.getEncodedSize();
     buffer_.resize(static_cast<size_t>(n));
     msg.encode(buffer_.data(), 0, n);
-    lcm_.publish(channel, buffer_.data(), static_cast<unsigned>(n));
-    if (published_) ++*published_;
+    publish_bytes(channel, buffer_.data(), n);
   }
 
   /// Publishes bytes that are already LCM-encoded (the bridges forward messages unchanged).
   void publish_raw(const std::string& channel, const std::vector<uint8_t>& bytes) {
-    lcm_.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
-    if (published_) ++*published_;
+    publish_bytes(channel, bytes.data(), static_cast<int>(bytes.size()));
   }
-
-  /// Counts every publish into `*counter` (nullptr: none). The in-process host knows from it how
-  /// many messages wait on its memq bus, so it can deliver exactly those without asking the bus
-  /// with a select() system call each time.
-  void count_publishes(int64_t* counter) { published_ = counter; }
 
   /// Calls `handler` with the raw bytes of every message on `channel` (no decoding).
   void subscribe_raw(const std::string& channel, std::function<void(const uint8_t*, int)> handler) {
@@ -72,17 +66,32 @@ class Bus {
   /// Garbled counts per channel, for the app's status.
   const std::map<std::string, int64_t>& garbled_by_channel() const { return garbled_by_channel_; }
 
- private:
+ protected:
   using RawHandler = std::function<bool(const void*, int)>;
-  struct Channel;
+  /// Every handler of this Bus for one channel. Channel names are literal (no patterns).
+  struct Channel {
+    std::string name;
+    std::vector<RawHandler> handlers;
+  };
+
+  explicit Bus(std::string community) : community_(std::move(community)) {}
+
+  /// The transport: put `size` encoded bytes on `channel`.
+  virtual void publish_bytes(const std::string& channel, const uint8_t* data, int size) = 0;
+  /// The transport: start delivering `channel` to deliver(ch, ...) (called once per channel, at
+  /// its first handler, in subscription order).
+  virtual void open_channel(Channel& ch) = 0;
+  /// Hands one message to every handler of `ch`, counting it and, when any handler could not
+  /// decode it, counting it garbled.
+  void deliver(Channel& ch, const void* data, int size);
+
+ private:
   void add_handler(const std::string& channel, RawHandler h);
 
-  lcm::LCM& lcm_;
   std::string community_;
   std::vector<uint8_t> buffer_;
   std::map<std::string, std::unique_ptr<Channel>> channels_;
   std::function<double()> clock_;
-  int64_t* published_ = nullptr;
   int64_t messages_in_ = 0;
   int64_t garbled_ = 0;
   std::map<std::string, int64_t> garbled_by_channel_;

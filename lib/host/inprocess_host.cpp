@@ -1,5 +1,8 @@
 #include "host/inprocess_host.hpp"
 
+#include "app/lcm_bus.hpp"
+#include "app/local_bus.hpp"
+
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
@@ -15,30 +18,50 @@ namespace {
 constexpr size_t kLogBufferBytes = size_t{1} << 20;
 }  // namespace
 
+bool parse_bus_kind(const std::string& text, BusKind& out) {
+  if (text == "local") out = BusKind::local;
+  else if (text == "memq") out = BusKind::memq;
+  else return false;
+  return true;
+}
+
 struct InProcessHost::Community {
   std::string name;
-  std::unique_ptr<lcm::LCM> lcm;
+  std::unique_ptr<app::LocalHub> hub;  // BusKind::local
+  std::unique_ptr<lcm::LCM> lcm;       // BusKind::memq
   std::vector<char> log_buffer;  // the log FILE's stdio buffer: declared first, so it outlives the log
   std::unique_ptr<lcm::LogFile> log;
   const clock::SteppedClock* clock = nullptr;
   const EventTap* tap = nullptr;
   int64_t events = 0;
-  // Messages published through the apps' Buses and not yet delivered. Every publish is queued:
+  // memq: messages published through the Buses and not yet delivered. Every publish is queued:
   // the catch-all subscription (add_community) means memq never drops one for want of a
   // subscriber.
   int64_t pending = 0;
   lcm::LogEvent event;  // reused, so the channel string keeps its allocation
+  std::unique_ptr<app::Bus> endpoint;  // bus(): a test's own Bus
 
-  void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  // Every message, before any app sees it: the log and the tap.
+  void record(const std::string& channel, const void* data, int size) {
     const bool tapped = tap && *tap;
     if (!log && !tapped) return;
     event.eventnum = events++;
     event.timestamp = clock->utime;
     event.channel.assign(channel);
-    event.datalen = static_cast<int32_t>(rbuf->data_size);
-    event.data = rbuf->data;
+    event.datalen = static_cast<int32_t>(size);
+    event.data = const_cast<void*>(data);
     if (log) log->writeEvent(&event);
     if (tapped) (*tap)(name, event);
+  }
+  void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    record(channel, rbuf->data, static_cast<int>(rbuf->data_size));
+  }
+
+  std::unique_ptr<app::Bus> make_bus() {
+    if (hub) return std::make_unique<app::LocalBus>(*hub, name);
+    auto b = std::make_unique<app::LcmBus>(*lcm, name);
+    b->count_publishes(&pending);
+    return b;
   }
 };
 
@@ -50,7 +73,7 @@ struct InProcessHost::Slot {
   AppStats stats;
 };
 
-InProcessHost::InProcessHost() = default;
+InProcessHost::InProcessHost(BusKind kind) : kind_(kind) {}
 InProcessHost::~InProcessHost() = default;
 
 void InProcessHost::add_community(const std::string& name) {
@@ -58,13 +81,19 @@ void InProcessHost::add_community(const std::string& name) {
     if (c->name == name) throw std::invalid_argument("community '" + name + "' added twice");
   auto c = std::make_unique<Community>();
   c->name = name;
-  c->lcm = std::make_unique<lcm::LCM>("memq://");
-  if (!c->lcm->good()) throw std::runtime_error("cannot create the memq:// bus for community " + name);
   c->clock = &clock_;
   if (tap_) c->tap = &tap_;
-  // For the log and the tap once there are; before that it only guarantees that every publish
-  // is queued (memq drops a message nobody subscribes to), which deliver_pending() relies on.
-  c->lcm->subscribe(".*", &Community::on_any, c.get());
+  if (kind_ == BusKind::local) {
+    c->hub = std::make_unique<app::LocalHub>();
+    Community* raw = c.get();
+    c->hub->set_tap([raw](const std::string& channel, const uint8_t* data, int size) { raw->record(channel, data, size); });
+  } else {
+    c->lcm = std::make_unique<lcm::LCM>("memq://");
+    if (!c->lcm->good()) throw std::runtime_error("cannot create the memq:// bus for community " + name);
+    // For the log and the tap once there are; before that it only guarantees that every publish
+    // is queued (memq drops a message nobody subscribes to), which deliver_pending() relies on.
+    c->lcm->subscribe(".*", &Community::on_any, c.get());
+  }
   communities_.push_back(std::move(c));
 }
 
@@ -74,15 +103,21 @@ InProcessHost::Community& InProcessHost::community(const std::string& name) {
   throw std::invalid_argument("no community named '" + name + "'");
 }
 
-lcm::LCM& InProcessHost::lcm(const std::string& name) { return *community(name).lcm; }
+app::Bus& InProcessHost::bus(const std::string& name) {
+  Community& c = community(name);
+  if (!c.endpoint) {
+    c.endpoint = c.make_bus();
+    c.endpoint->set_clock([this] { return clock_.now(); });
+  }
+  return *c.endpoint;
+}
 
 void InProcessHost::add_app(const std::string& community_name, std::unique_ptr<app::App> a) {
   if (started_) throw std::logic_error("add_app after run");
   auto s = std::make_unique<Slot>();
   s->community = &community(community_name);
-  s->bus = std::make_unique<app::Bus>(*s->community->lcm, community_name);
+  s->bus = s->community->make_bus();
   s->bus->set_clock([this] { return clock_.now(); });
-  s->bus->count_publishes(&s->community->pending);
   const double rate = a->rate_hz();
   if (!(rate > 0)) throw std::invalid_argument(a->kind() + ": rate must be > 0");
   // Periods are whole milliseconds: a rate such as 3 Hz would otherwise make the gcd step 1 us.
@@ -146,7 +181,11 @@ void InProcessHost::drain() {
   while (any) {
     any = false;
     for (auto& c : communities_) {
-      while (c->lcm->handleTimeout(0) > 0) any = true;
+      if (c->hub) {
+        while (c->hub->deliver_one()) any = true;
+      } else {
+        while (c->lcm->handleTimeout(0) > 0) any = true;
+      }
     }
   }
   for (auto& c : communities_) c->pending = 0;
@@ -160,6 +199,10 @@ void InProcessHost::deliver_pending() {
   while (any) {
     any = false;
     for (auto& c : communities_) {
+      if (c->hub) {
+        while (c->hub->deliver_one()) any = true;
+        continue;
+      }
       while (c->pending > 0) {
         --c->pending;  // before handle(): its handlers may publish on this bus again
         c->lcm->handle();

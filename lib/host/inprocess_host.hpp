@@ -1,6 +1,6 @@
 #pragma once
-// The in-process host: every app of a mission in one process, one LCM memq:// bus per
-// community, a stepped clock. Deterministic: fixed step (the greatest common divisor of the
+// The in-process host: every app of a mission in one process, one LocalBus hub per community
+// (app/local_bus.hpp; or LCM memq://, kept to measure against), a stepped clock. Deterministic: fixed step (the greatest common divisor of the
 // app periods, each rounded to whole milliseconds), apps iterated in the order they were
 // added, and every message published in a step delivered before the next step starts.
 
@@ -19,12 +19,19 @@
 
 namespace forehand::host {
 
+/// What carries each community's messages: the LocalBus FIFO, or LCM's memq:// provider (the
+/// bus before issue 18; logs are bit-identical either way, memq is slower).
+enum class BusKind { local, memq };
+
+/// "local" or "memq" to a BusKind; false for anything else.
+bool parse_bus_kind(const std::string& text, BusKind& out);
+
 class InProcessHost {
  public:
-  InProcessHost();
+  explicit InProcessHost(BusKind kind = BusKind::local);
   ~InProcessHost();
 
-  /// Adds a community (an LCM memq bus). Names must be unique.
+  /// Adds a community (a bus). Names must be unique.
   void add_community(const std::string& name);
   /// Adds an app to a community; apps iterate in the order added.
   void add_app(const std::string& community, std::unique_ptr<app::App> a);
@@ -52,10 +59,10 @@ class InProcessHost {
 
   double now() const { return clock_.now(); }
   int64_t step_us() const { return clock_.step_us; }
-  /// The bus of a community, e.g. for a test to publish a command or watch a channel. Publish
-  /// on it only between runs (then call drain(), or the next run() delivers it in its first
-  /// step): during run() only the apps' Buses are counted, and only counted messages delivered.
-  lcm::LCM& lcm(const std::string& community);
+  /// A Bus of its own on a community, e.g. for a test to publish a command or watch a channel
+  /// (its handlers come after every app's). Publish on it between runs, then call drain() (or the
+  /// next run() delivers it in its first step).
+  app::Bus& bus(const std::string& community);
   /// Delivers every queued message on every bus (also used by tests after publishing).
   void drain();
   std::vector<app::App*> apps() const;
@@ -68,6 +75,7 @@ class InProcessHost {
   // drain() without a select() per message: delivers exactly the messages the Buses counted.
   void deliver_pending();
 
+  BusKind kind_;
   clock::SteppedClock clock_;
   MemoryFleetHub fleet_;
   std::vector<std::unique_ptr<Community>> communities_;

@@ -12,6 +12,7 @@
 #include <poll.h>
 #include <thread>
 
+#include "app/lcm_bus.hpp"
 #include "host/appcast.hpp"
 #include "log/log_reader.hpp"
 
@@ -74,7 +75,7 @@ int run_process(app::App& a, const ProcessOptions& opt) {
     return kExitBus;
   }
   const clock::WarpClock clk = opt.clock;
-  app::Bus bus(lcm, opt.community);
+  app::LcmBus bus(lcm, opt.community);
   bus.set_clock([clk] { return clk.now(); });
   a.attach(bus);
   Sender sender = opt.sender;

@@ -22,6 +22,7 @@
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
 #include "tools/launcher/run_inprocess.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand {
 namespace {
@@ -94,9 +95,9 @@ Outcome run(bool density_on) {
   host::InProcessHost h;
   tools::add_mission_apps(h, m);
   Watch w;
-  for (const auto& v : m.vessels) h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
-  h.lcm("nelson").subscribe("DENSITY", &Watch::on_density, &w);
-  h.lcm("nelson").subscribe("HELM_STATE", &Watch::on_state, &w);
+  for (const auto& v : m.vessels) test_support::watch(h.bus(v.name), "NAV", &Watch::on_nav, &w);
+  test_support::watch(h.bus("nelson"), "DENSITY", &Watch::on_density, &w);
+  test_support::watch(h.bus("nelson"), "HELM_STATE", &Watch::on_state, &w);
 
   Outcome out;
   for (double t = 0.1; t <= 400; t += 0.1) {

@@ -51,7 +51,7 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
 }
 
 // In the child: one run, start to row. Never returns.
-[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, pid_t parent, bool drop_logs,
+[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, pid_t parent, bool drop_logs, host::BusKind bus,
                             double* sim_time) {
   // A run dies with the batch, so a resumed batch never races an orphan for the same directory.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -68,6 +68,7 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     }
     InProcessOptions o;
     o.progress = false;
+    o.bus = bus;
     o.appcast_period = 30;  // app status every 30 mission s: nobody watches a batch run; the rates in summary.json stay
     const auto s = run_inprocess(r.mission, d, o, [sim_time](double t) {
       std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed);
@@ -214,7 +215,7 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
       const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot fork a run: " + std::string(std::strerror(errno)));
-      if (pid == 0) run_child(plan[i], dir, ownship, parent, opt.drop_logs, &sim_time[i]);
+      if (pid == 0) run_child(plan[i], dir, ownship, parent, opt.drop_logs, opt.bus, &sim_time[i]);
       running[pid] = {i, Clock::now()};
     }
     int status = 0;

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "host/inprocess_host.hpp"
 #include "tools/batch/experiment.hpp"
 
 namespace forehand::tools {
@@ -25,6 +26,7 @@ struct BatchOptions {
   std::string out;          // "" = batches/<experiment name>
   bool progress = true;
   bool drop_logs = false;   // delete each run's LCM logs once its row is written (thesis batch 6: ~1.1 GB per run)
+  host::BusKind bus = host::BusKind::local;  // the in-process bus (memq: to measure against, scripts/bench_batch.sh)
 };
 
 /// Runs the experiment and writes its outputs; prints the summary table and the throughput.

@@ -14,6 +14,7 @@ struct BatchArgs {
   std::string out;
   bool quiet = false;
   bool drop_logs = false;
+  std::string bus = "local";
 };
 }  // namespace
 
@@ -25,6 +26,9 @@ void add_batch(CLI::App& app, int& exit_code) {
   sub->add_option("-j,--jobs", a->jobs, "runs in parallel, each in its own process")->check(host::whole_number_in(mission::Limits::between(1, 256)));
   sub->add_option("--out", a->out, "output folder (default: batches/<experiment>); rerun with the same one to resume");
   sub->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  sub->add_option("--bus", a->bus, "the in-process bus: local (default) or memq (LCM's, slower; scripts/bench_batch.sh compares them)")
+      ->check(CLI::IsMember({"local", "memq"}))
+      ->capture_default_str();
   sub->add_flag("--drop-logs", a->drop_logs,
                 "delete each run's LCM logs once its result row is written (a thesis batch 6 run logs ~1.1 GB)");
   sub->footer(
@@ -50,6 +54,7 @@ void add_batch(CLI::App& app, int& exit_code) {
     o.out = a->out;
     o.progress = !a->quiet;
     o.drop_logs = a->drop_logs;
+    host::parse_bus_kind(a->bus, o.bus);
     try {
       exit_code = tools::run_batch(e, o);
     } catch (const mission::ConfigError& ex) {

@@ -22,6 +22,7 @@ struct RunArgs {
   bool quiet = false;
   std::vector<std::string> only;
   double listen = 1.5;  // launch: wall seconds of the isolation check (0: none)
+  std::string bus = "local";  // run: the in-process bus
 };
 
 void add_common(CLI::App* sub, RunArgs& a) {
@@ -46,6 +47,9 @@ void add_run(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("run", "run a mission on the in-process host (deterministic, as fast as the CPU allows)");
   add_common(sub, *a);
   sub->add_option("--seed", a->seed, "seed of every random draw (default: the mission's seed)")->check(host::whole_number_in(mission::Limits::between(0, 2147483647)));
+  sub->add_option("--bus", a->bus, "the in-process bus: local (default) or memq (LCM's, slower; the logs are the same)")
+      ->check(CLI::IsMember({"local", "memq"}))
+      ->capture_default_str();
   sub->footer(
       "Writes a run directory: logs/<community>.lcmlog (LCM log format), mission.yaml, summary.json.\n"
       "Example:\n  forehand run missions/alpha.yaml --duration 1200 --out runs/alpha1\n"
@@ -63,6 +67,7 @@ void add_run(CLI::App& app, int& exit_code) {
     }
     try {
       tools::InProcessOptions opt;
+      host::parse_bus_kind(a->bus, opt.bus);
       opt.progress = !a->quiet;
       const auto s = tools::run_inprocess(*m, *dir, opt);
       std::cout << tools::format_report(s) << "Run directory: " << dir->root.string() << "\n";

@@ -25,7 +25,7 @@ void add_mission_apps(host::InProcessHost& h, const mission::Mission& m) {
 
 nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const InProcessOptions& opt,
                              const std::function<void(double)>& on_time) {
-  host::InProcessHost h;
+  host::InProcessHost h(opt.bus);
   h.set_appcast_period(opt.appcast_period);
   add_mission_apps(h, m);
   h.record_logs(dir.logs());

@@ -18,6 +18,7 @@ void add_mission_apps(host::InProcessHost& h, const mission::Mission& m);
 struct InProcessOptions {
   bool progress = true;  // a progress line on stderr
   double appcast_period = host::kAppcastPeriod;  // mission s between APPCASTs (batch: longer)
+  host::BusKind bus = host::BusKind::local;      // memq only to measure the LocalBus against
 };
 
 /// Runs the whole mission on the in-process host into `dir` and returns its summary (also

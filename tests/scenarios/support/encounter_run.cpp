@@ -13,6 +13,7 @@
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
 #include "tools/launcher/run_inprocess.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand::scenario {
 
@@ -79,9 +80,9 @@ EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, doubl
   std::vector<StateHandler> states;
   states.reserve(m.vessels.size());
   for (const auto& v : m.vessels) {
-    h.lcm(v.name).subscribe("NAV", &Watch::on_nav, &w);
+    test_support::watch(h.bus(v.name), "NAV", &Watch::on_nav, &w);
     states.push_back({&w, v.name});
-    h.lcm(v.name).subscribe("HELM_STATE", &StateHandler::on, &states.back());
+    test_support::watch(h.bus(v.name), "HELM_STATE", &StateHandler::on, &states.back());
   }
   EncounterResult out;
   out.tracks.resize(vessels.size());

@@ -20,6 +20,7 @@
 #include "vehicles/density/density_app.hpp"
 #include "vehicles/density/sweep_report.hpp"
 #include "vehicles/vessel_apps.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand::vehicles {
 namespace {
@@ -41,12 +42,12 @@ class SweepHost {
     auto a = DensityApp::info().make(mission_, mission_.vessels[0]);
     app = dynamic_cast<DensityApp*>(a.get());
     host_.add_app("nelson", std::move(a));
-    host_.lcm("nelson").subscribe("DENSITY_SWEEP", &Seen::on_sweep, &seen);
-    host_.lcm("nelson").subscribe("DENSITY", &Seen::on_density, &seen);
+    test_support::watch(host_.bus("nelson"), "DENSITY_SWEEP", &Seen::on_sweep, &seen);
+    test_support::watch(host_.bus("nelson"), "DENSITY", &Seen::on_density, &seen);
   }
   template <class T>
   void publish(const std::string& channel, T msg) {
-    host_.lcm("nelson").publish(channel, &msg);
+    host_.bus("nelson").publish(channel, msg);
     host_.drain();
   }
   void nav(double x, double y, double heading = 90, double speed = 0) {

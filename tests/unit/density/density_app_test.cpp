@@ -12,6 +12,7 @@
 
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand::vehicles {
 namespace {
@@ -37,11 +38,11 @@ class DensityAppHost : public ::testing::Test {
     auto a = DensityApp::info().make(mission_, mission_.vessels[0]);
     app_ = dynamic_cast<DensityApp*>(a.get());
     host_.add_app("nelson", std::move(a));
-    host_.lcm("nelson").subscribe("DENSITY", &Seen::on, &seen_);
+    test_support::watch(host_.bus("nelson"), "DENSITY", &Seen::on, &seen_);
   }
   template <class T>
   void publish(const std::string& channel, T msg) {
-    host_.lcm("nelson").publish(channel, &msg);
+    host_.bus("nelson").publish(channel, msg);
     host_.drain();
   }
   void nav(double x, double y) {

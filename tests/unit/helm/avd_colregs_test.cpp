@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "app/lcm_bus.hpp"
 #include "app/bus.hpp"
 #include "clock/clock.hpp"
 #include "colregs/contact_state.hpp"
@@ -41,7 +42,7 @@ vessels:
 
 struct Harness {
   lcm::LCM lcm{"memq://"};
-  app::Bus bus{lcm, "nelson"};
+  app::LcmBus bus{lcm, "nelson"};
   mission::Mission m;
   std::unique_ptr<app::App> app;
   HelmApp* helm = nullptr;

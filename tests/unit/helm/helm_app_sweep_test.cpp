@@ -15,6 +15,7 @@
 #include "mission/mission.hpp"
 #include "vehicles/density/density_app.hpp"
 #include "vehicles/helm/helm_app.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand::vehicles {
 namespace {
@@ -43,7 +44,7 @@ class HelmSweep : public ::testing::Test {
   }
   template <class T>
   void publish(const std::string& channel, T msg) {
-    host_.lcm("nelson").publish(channel, &msg);
+    host_.bus("nelson").publish(channel, msg);
     host_.drain();
   }
   // NAV, a DENSITY for the leg (slow speeds crowded) and a sweep for `vessel`, all stamped now.

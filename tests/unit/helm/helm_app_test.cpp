@@ -19,6 +19,7 @@
 #include "mission/mission.hpp"
 #include "vehicles/pid/pid_app.hpp"
 #include "vehicles/sim/sim_app.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand::vehicles {
 namespace {
@@ -83,12 +84,12 @@ class HelmAppHost : public ::testing::Test {
     helm_ = dynamic_cast<HelmApp*>(helm.get());
     ASSERT_NE(helm_, nullptr);
     host_.add_app("henry", std::move(helm));
-    lcm::LCM& bus = host_.lcm("henry");
-    bus.subscribe("COMMAND_ACK", &Recorder::on_ack, &rec_);
-    bus.subscribe("HELM_STATE", &Recorder::on_state, &rec_);
-    bus.subscribe("DESIRED", &Recorder::on_desired, &rec_);
-    bus.subscribe("NAV", &Recorder::on_nav, &rec_);
-    bus.subscribe("HELM_GOAL", &Recorder::on_goal, &rec_);
+    app::Bus& bus = host_.bus("henry");
+    test_support::watch(bus, "COMMAND_ACK", &Recorder::on_ack, &rec_);
+    test_support::watch(bus, "HELM_STATE", &Recorder::on_state, &rec_);
+    test_support::watch(bus, "DESIRED", &Recorder::on_desired, &rec_);
+    test_support::watch(bus, "NAV", &Recorder::on_nav, &rec_);
+    test_support::watch(bus, "HELM_GOAL", &Recorder::on_goal, &rec_);
   }
 
   // Publishes a command on henry's bus and delivers it (and any acknowledgement) at once.
@@ -100,7 +101,7 @@ class HelmAppHost : public ::testing::Test {
     c.verb = verb;
     c.sequence = ++sequence_;
     c.sender = "helm_app_test";
-    host_.lcm("henry").publish("COMMAND", &c);
+    host_.bus("henry").publish("COMMAND", c);
     host_.drain();
   }
 

@@ -18,6 +18,7 @@
 
 #include "app/app.hpp"
 #include "clock/clock.hpp"
+#include "unit/support/bus_watch.hpp"
 
 namespace forehand::host {
 namespace {
@@ -247,7 +248,7 @@ TEST(InProcessHostRun, APublishOnTheBusBeforeARunIsDeliveredInItsFirstStep) {
   const size_t before = t.fast->received.size();
   fhmsg::desired_t d{};
   d.utime = 123;
-  t.host.lcm("harbor").publish("SLOW", &d);  // straight on the bus, not through an app's Bus
+  t.host.bus("harbor").publish("SLOW", d);  // on the test's own Bus, not an app's
   t.host.run(1.2);
   ASSERT_GT(t.fast->received.size(), before);
   EXPECT_EQ(t.fast->received[before].sent_utime, 123);
@@ -257,7 +258,7 @@ TEST(InProcessHostRun, APublishOnTheBusBeforeARunIsDeliveredInItsFirstStep) {
 TEST(InProcessHostRun, OneAppcastPerSecondPerApp) {
   TwoApps t;
   AppcastRecorder rec;
-  t.host.lcm("harbor").subscribe("APPCAST", &AppcastRecorder::on_appcast, &rec);
+  test_support::watch(t.host.bus("harbor"), "APPCAST", &AppcastRecorder::on_appcast, &rec);
   t.host.run(10.0);
   std::map<std::string, std::vector<int64_t>> times;
   for (const auto& c : rec.casts) times[c.app].push_back(c.utime);
@@ -283,7 +284,7 @@ TEST(InProcessHostRun, AppcastPeriodIsConfigurable) {
   TwoApps t;
   t.host.set_appcast_period(10);
   AppcastRecorder rec;
-  t.host.lcm("harbor").subscribe("APPCAST", &AppcastRecorder::on_appcast, &rec);
+  test_support::watch(t.host.bus("harbor"), "APPCAST", &AppcastRecorder::on_appcast, &rec);
   t.host.run(25.0);
   std::map<std::string, std::vector<int64_t>> times;
   for (const auto& c : rec.casts) times[c.app].push_back(c.utime);
@@ -297,15 +298,15 @@ TEST(InProcessHostRun, AppcastPeriodIsConfigurable) {
 TEST(InProcessHostRun, GarbledBytesAreCountedAndDropped) {
   TwoApps t;
   AppcastRecorder rec;
-  t.host.lcm("harbor").subscribe("APPCAST", &AppcastRecorder::on_appcast, &rec);
+  test_support::watch(t.host.bus("harbor"), "APPCAST", &AppcastRecorder::on_appcast, &rec);
   t.host.run(0.5);
   const size_t typed_before = t.slow->received.size();
   const int64_t in_before = t.slow->messages_in();
   EXPECT_EQ(t.slow->garbled(), 0);
 
   const std::string junk = "this is not an LCM message";
-  t.host.lcm("harbor").publish("FAST", junk.data(), static_cast<unsigned>(junk.size()));
-  t.host.lcm("harbor").publish("FAST", junk.data(), 3u);
+  t.host.bus("harbor").publish_raw("FAST", std::vector<uint8_t>(junk.begin(), junk.end()));
+  t.host.bus("harbor").publish_raw("FAST", std::vector<uint8_t>(junk.begin(), junk.begin() + 3));
   t.host.drain();
   EXPECT_EQ(t.slow->garbled(), 2);
   EXPECT_EQ(t.slow->messages_in(), in_before + 2);
@@ -362,7 +363,7 @@ TEST(InProcessHostSetup, RejectsDuplicateAndUnknownCommunities) {
   InProcessHost host;
   host.add_community("harbor");
   EXPECT_THROW(host.add_community("harbor"), std::invalid_argument);
-  EXPECT_THROW(host.lcm("lake"), std::invalid_argument);
+  EXPECT_THROW(host.bus("lake"), std::invalid_argument);
   EXPECT_THROW(host.add_app("lake", std::make_unique<TickApp>("henry", "fast", 10, "A", "B")), std::invalid_argument);
   EXPECT_THROW(host.add_app("harbor", std::make_unique<TickApp>("henry", "stopped", 0, "A", "B")), std::invalid_argument);
   host.add_app("harbor", std::make_unique<TickApp>("henry", "fast", 10, "A", "B"));

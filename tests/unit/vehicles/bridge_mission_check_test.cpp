@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "app/lcm_bus.hpp"
 #include "mission/mission_digest.hpp"
 
 namespace forehand::vehicles {
@@ -35,7 +36,7 @@ TEST(BridgeMissionCheck, SameFileIsALineAnotherFileAWarning) {
   FakeLink link;
   bridge.set_fleet_link(&link);
   lcm::LCM lcm("memq://");
-  app::Bus bus(lcm, "alder");
+  app::LcmBus bus(lcm, "alder");
   bridge.attach(bus);
 
   app::Report before;
