@@ -1,5 +1,6 @@
 #include "colregs/avd_colregs.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -26,7 +27,8 @@ const cpa::CourseTable& AvdColregs::courses_for(const ivp::Axis& course) {
   return *courses_;
 }
 
-StepResult AvdColregs::step(const ivp::Domain& d, const cpa::Track& os, const cpa::Track& cn, double t) {
+StepResult AvdColregs::step(const ivp::Domain& d, const cpa::Track& os, const cpa::Track& cn, double t,
+                            std::optional<Steering> steering) {
   StepResult r;
   if (completed_) {
     r.outcome = StepOutcome::completed;
@@ -45,7 +47,16 @@ StepResult AvdColregs::step(const ivp::Domain& d, const cpa::Track& os, const cp
   }
 
   cn_headings_.add(t, cn.heading);
-  modes_.update(s, cn_headings_.turn_rate());
+  os_headings_.add(t, os.heading);
+  // The steered course counts only while ownship is turning towards it: on a steady heading a
+  // new decision (e.g. this contact's own first objective) is not yet a course ownship is on.
+  std::optional<Steering> turning_to;
+  if (steering) {
+    const auto rate = os_headings_.turn_rate();
+    const double to_go = geom::angle180(steering->heading - os.heading);
+    if (rate && std::fabs(*rate) >= kTurningRate && (*rate > 0) == (to_go > 0)) turning_to = steering;
+  }
+  modes_.update(s, cn_headings_.turn_rate(), turning_to);
   r.mode = modes_.mode();
   r.submode = modes_.submode();
   r.relevance = relevance(s.range, p_);

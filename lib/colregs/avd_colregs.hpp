@@ -38,14 +38,25 @@ struct StepResult {
   std::string message;   // the reason, for no_safe_option and completed
 };
 
+/// deg/s: ownship is "turning" (for StepResult's steering rule) at this rate or more. Above the
+/// PID's wander on a steady course, well below a deliberate turn (the thesis vessels turn at
+/// 10-20 deg/s).
+inline constexpr double kTurningRate = 2;
+
 class AvdColregs {
  public:
   /// Throws std::invalid_argument (ColregsParams::validate) for bad parameters.
   explicit AvdColregs(ColregsParams p);
 
   /// One iteration at time t (s, non-decreasing; used for the contact's turn-rate history) with
-  /// ownship and contact states. Once completed, every later call returns completed.
-  StepResult step(const ivp::Domain& d, const cpa::Track& os, const cpa::Track& cn, double t);
+  /// ownship and contact states. `steering`: the course and speed ownship is steering (the helm's
+  /// last decision), when known. While ownship is turning towards it (its heading over the last
+  /// 4-5 s changing at kTurningRate or more, towards the steered course) the classifier gets it,
+  /// so a stand-on duty that begins in the middle of a turn keeps the course being turned to;
+  /// otherwise ownship's heading and speed (ModeClassifier::update). Once completed, every later
+  /// call returns completed.
+  StepResult step(const ivp::Domain& d, const cpa::Track& os, const cpa::Track& cn, double t,
+                  std::optional<Steering> steering = std::nullopt);
 
   bool completed() const { return completed_; }
   const ModeClassifier& classifier() const { return modes_; }
@@ -57,6 +68,7 @@ class AvdColregs {
   ColregsParams p_;
   ModeClassifier modes_;
   HeadingHistory cn_headings_;
+  HeadingHistory os_headings_;  // ownship's, for the steering rule of step()
   bool completed_ = false;
   std::optional<cpa::CourseTable> courses_;  // cached for courses_axis_
   ivp::Axis courses_axis_;

@@ -40,7 +40,8 @@ void ModeClassifier::set(Mode m, Submode s) {
   submode_ = s;
 }
 
-void ModeClassifier::update(const ContactState& s, std::optional<double> cn_turn_rate) {
+void ModeClassifier::update(const ContactState& s, std::optional<double> cn_turn_rate,
+                            std::optional<Steering> steering) {
   crossed_ = have_prev_ && s.cn_port_of_os != prev_cn_port_of_os_;
   have_prev_ = true;
   prev_cn_port_of_os_ = s.cn_port_of_os;
@@ -54,8 +55,8 @@ void ModeClassifier::update(const ContactState& s, std::optional<double> cn_turn
   if (mode_ == Mode::none || mode_ == Mode::cpa) check_cpa(s);
 
   if (!was_standing_on && (mode_ == Mode::standon || mode_ == Mode::standon_ot)) {
-    standon_heading_ = s.os.heading;
-    standon_speed_ = s.os.speed;
+    standon_heading_ = steering ? steering->heading : s.os.heading;
+    standon_speed_ = steering ? steering->speed : s.os.speed;
   }
   // The encounter's reference: ownship's course and speed when it first engaged. Side tests
   // ("no alteration to port") measure from it, so the allowed set does not turn with ownship.

@@ -33,6 +33,13 @@ enum class Submode {
   unsure_stern,
 };
 
+/// The course (deg) and speed (m/s) ownship is steering: the helm's last decision. While ownship
+/// turns or changes speed, its heading and speed are on the way to these.
+struct Steering {
+  double heading = 0;
+  double speed = 0;
+};
+
 std::string_view to_string(Mode m);
 std::string_view to_string(Submode s);
 
@@ -62,15 +69,21 @@ class ModeClassifier {
 
   /// Advances one iteration with the current geometry. cn_turn_rate (deg/s, + = to starboard) is
   /// the contact's recent turn rate (HeadingHistory) used only by the stand-on submode table;
-  /// nullopt when not yet known.
-  void update(const ContactState& s, std::optional<double> cn_turn_rate = std::nullopt);
+  /// nullopt when not yet known. `steering`: the course and speed ownship is steering, when known;
+  /// entering stand-on keeps those (see standon_heading()).
+  void update(const ContactState& s, std::optional<double> cn_turn_rate = std::nullopt,
+              std::optional<Steering> steering = std::nullopt);
 
   Mode mode() const { return mode_; }
   Submode submode() const { return submode_; }
   /// True when the contact changed from ownship's port side to starboard or back since the
   /// previous update (false on the first).
   bool cn_crossed_os_port_star() const { return crossed_; }
-  /// Ownship heading (deg) and speed (m/s) recorded on entering standon or standon_ot.
+  /// The course (deg) and speed (m/s) ownship keeps as the stand-on vessel (Rule 17(a)(i)), recorded
+  /// on entering standon or standon_ot: the course and speed it was steering (update()'s
+  /// `steering`), else its heading and speed. A vessel entering stand-on while it swings back
+  /// from a manoeuvre for another contact keeps the course it had been ordered, not the heading
+  /// it happened to be passing through.
   double standon_heading() const { return standon_heading_; }
   double standon_speed() const { return standon_speed_; }
   /// The encounter's reference course (deg) and speed (m/s): ownship's at the first update whose

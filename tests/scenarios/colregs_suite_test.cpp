@@ -69,14 +69,6 @@ int count_thrash(const std::vector<Sample>& s) {
 }
 
 constexpr double kAlertRange = 60;  // the thesis's pwt_outer_dist: where avoidance may begin
-// The one case that does not meet kMaxOverhead, and why: after giving way to the starboard
-// crosser, the non-cooperative port crosser runs 30-35 m off ownship's port quarter on a
-// converging course for 40 s, and ownship holds its starboard heading until it has passed rather
-// than turn back across its bow (18 % overhead). Kept visible in the README's suite table.
-double overhead_limit(const std::string& name, bool targets_avoid) {
-  return name == "stbd+port" && !targets_avoid ? 0.20 : kMaxOverhead;
-}
-
 constexpr double kRiskCpa = 30;     // the thesis's max_util_cpa_dist: a closer CPA is a risk
 
 // The evaluator's settings for the suite: the thesis's AvdColregs ranges (alert at pwt_outer_dist,
@@ -175,7 +167,7 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<Encou
 
   if (out.min_cpa < kMinUtilCpa) why.push_back("CPA below min_util_cpa_dist");
   if (!out.goal) why.push_back("goal not reached");
-  if (out.goal && out.overhead >= overhead_limit(c.name, targets_avoid)) why.push_back("path overhead too large");
+  if (out.goal && out.overhead >= kMaxOverhead) why.push_back("path overhead too large");
   if (!out.overtook) why.push_back("overtaking not completed");
   if (out.thrash > 0) why.push_back("decision thrashing");
   out.pass = why.empty();
@@ -206,7 +198,7 @@ std::string row(const CaseResult& r) {
   os.precision(2);
   os << r.score << " | ";
   if (r.pass) {
-    os << (r.goal && r.overhead >= kMaxOverhead ? "pass (overhead limit 20 %, see overhead_limit)" : "pass");
+    os << "pass";
   } else {
     os << r.why;
   }

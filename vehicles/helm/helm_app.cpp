@@ -8,6 +8,7 @@
 #include <fhmsg/visual_t.hpp>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "clock/clock.hpp"
@@ -294,6 +295,9 @@ void HelmApp::publish_goal(double now, bool behaviors_ran) {
 void HelmApp::publish_desired(double now, double heading, double speed, bool allstop) {
   desired_heading_ = heading;
   desired_speed_ = speed;
+  // What the behaviors see next iteration as the course being steered (none while stopped).
+  ctx_.desired_heading = allstop ? std::numeric_limits<double>::quiet_NaN() : heading;
+  ctx_.desired_speed = allstop ? std::numeric_limits<double>::quiet_NaN() : speed;
   fhmsg::desired_t d;
   d.utime = clock::to_utime(now);
   d.heading = heading;

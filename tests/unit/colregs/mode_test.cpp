@@ -258,6 +258,20 @@ TEST(ColregsModeSticky, StandOnKeptWhenEntryFailsAndRecordsCourse) {
   EXPECT_DOUBLE_EQ(m.standon_speed(), 2.4);
 }
 
+TEST(ColregsModeSticky, StandOnKeepsTheSteeredCourseWhenGiven) {
+  // Entering stand-on while ownship swings from 37 to the course it was ordered (20 deg, 2.0 m/s):
+  // it keeps the ordered course, not the heading it was passing through.
+  ModeClassifier m(kDefaults);
+  m.update(place(315, 45, 95, 1.8, 2, 37), std::nullopt, Steering{20, 2.0});
+  ASSERT_EQ(m.mode(), Mode::standon);
+  EXPECT_DOUBLE_EQ(m.standon_heading(), 20);
+  EXPECT_DOUBLE_EQ(m.standon_speed(), 2.0);
+  // Once recorded, later steering does not move it.
+  m.update(place(315, 45, 92, 2.0, 2, 25), std::nullopt, Steering{350, 1.0});
+  EXPECT_DOUBLE_EQ(m.standon_heading(), 20);
+  EXPECT_DOUBLE_EQ(m.standon_speed(), 2.0);
+}
+
 TEST(ColregsModeSticky, StandOnReleasedWhenContactCrossesOurBow) {
   ModeClassifier m(kDefaults);
   m.update(place(315, 45, 80, 2, 2));

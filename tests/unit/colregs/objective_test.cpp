@@ -368,6 +368,42 @@ TEST(ColregsAvdColregs, CompletesAndStaysComplete) {
   EXPECT_EQ(avd.step(kDomain, Track{{0, 0}, 0, 2}, Track{{0, 20}, 180, 2}, 2).outcome, StepOutcome::completed);
 }
 
+// A contact on the port bow (crossing, ownship stand-on) when ownship is heading `h`: beyond
+// pwt_outer_dist (mode none) before step 4, at 95 m (stand-on) from step 4, when the heading
+// history spans the 4 s a turn rate needs.
+Track port_crosser_for(double h, int k) {
+  return Track{(k < 4 ? 105 : 95) * geom::heading_vector(h - 45), geom::angle360(h + 90), 2};
+}
+
+TEST(ColregsAvdColregs, StandOnMidTurnKeepsTheCourseBeingTurnedTo) {
+  // Ownship swinging to port at 5 deg/s towards a steered 20 deg: stand-on begins at heading 40,
+  // keeps 20 (where the turn goes), not 40.
+  AvdColregs avd(kDefaults);
+  StepResult r;
+  for (int k = 0; k <= 4; ++k) {
+    const double h = 60 - 5 * k;
+    r = avd.step(kDomain, Track{{0, 0}, h, 2}, port_crosser_for(h, k), k, Steering{20, 2});
+  }
+  ASSERT_EQ(r.mode, Mode::standon);
+  EXPECT_DOUBLE_EQ(avd.classifier().standon_heading(), 20);
+}
+
+TEST(ColregsAvdColregs, StandOnOnASteadyHeadingKeepsTheHeading) {
+  // On a steady 40 deg, a new decision (342 deg, e.g. the first iteration of some objective) is
+  // not a course ownship is on: stand-on keeps 40. Turning away from the decision: the same.
+  for (const double rate : {0.0, 5.0}) {
+    AvdColregs avd(kDefaults);
+    StepResult r;
+    for (int k = 0; k <= 4; ++k) {
+      const double h = 20 + rate * k;
+      r = avd.step(kDomain, Track{{0, 0}, h, 2}, port_crosser_for(h, k), k, Steering{342, 2.2});
+    }
+    ASSERT_EQ(r.mode, Mode::standon) << rate;
+    EXPECT_DOUBLE_EQ(avd.classifier().standon_heading(), 20 + 4 * rate) << rate;
+    EXPECT_DOUBLE_EQ(avd.classifier().standon_speed(), 2) << rate;
+  }
+}
+
 TEST(ColregsAvdColregs, ZeroPwtContributesNothing) {
   ColregsParams p;
   p.pwt = 0;

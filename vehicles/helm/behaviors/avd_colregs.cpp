@@ -1,5 +1,6 @@
 #include "vehicles/helm/behaviors/avd_colregs.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace forehand::vehicles {
@@ -59,7 +60,11 @@ std::optional<ivp::Function> AvdColregsBehavior::run(const HelmContext& ctx) {
     return std::nullopt;
   }
   const cpa::Track os{ctx.pos, ctx.heading, ctx.speed};
-  last_ = avd_.step(*ctx.domain, os, cn->now, ctx.now);
+  std::optional<colregs::Steering> steering;
+  if (std::isfinite(ctx.desired_heading) && std::isfinite(ctx.desired_speed)) {
+    steering = colregs::Steering{ctx.desired_heading, ctx.desired_speed};
+  }
+  last_ = avd_.step(*ctx.domain, os, cn->now, ctx.now, steering);
   switch (last_.outcome) {
     case colregs::StepOutcome::objective:
       why_.clear();

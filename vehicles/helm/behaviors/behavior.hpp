@@ -23,6 +23,10 @@ struct HelmContext {
   geom::Vec2 pos{0, 0};   // ownship position, metres
   double heading = 0;     // compass degrees
   double speed = 0;       // m/s
+  /// The helm's previous decision (the course and speed being steered; NaN before the first).
+  /// Differs from heading/speed while the vessel is still turning or changing speed.
+  double desired_heading = std::numeric_limits<double>::quiet_NaN();
+  double desired_speed = std::numeric_limits<double>::quiet_NaN();
   geom::Vec2 home{0, 0};  // the vessel's start position
   const ivp::Domain* domain = nullptr;
   /// The latest DENSITY for this vessel (nullptr before the first) and its age, mission seconds.
