@@ -60,10 +60,16 @@ void ModeClassifier::update(const ContactState& s, std::optional<double> cn_turn
   }
   // The encounter's reference: ownship's course and speed when it first engaged. Side tests
   // ("no alteration to port") measure from it, so the allowed set does not turn with ownship.
+  if (have_ref_) {
+    turned_ += geom::angle180(s.os.heading - last_heading_);
+    last_heading_ = s.os.heading;
+  }
   if (!have_ref_ && mode_ != Mode::none) {
     have_ref_ = true;
     ref_heading_ = s.os.heading;
     ref_speed_ = s.os.speed;
+    turned_ = 0;
+    last_heading_ = s.os.heading;
   }
 }
 

@@ -91,6 +91,9 @@ class ModeClassifier {
   bool has_ref() const { return have_ref_; }
   double ref_heading() const { return ref_heading_; }
   double ref_speed() const { return ref_speed_; }
+  /// Ownship's heading change since the reference (deg, + starboard), unwrapped update by update
+  /// (a full circle is 360): how far round it has turned in this encounter. 0 before the reference.
+  double turned() const { return turned_; }
   const ColregsParams& params() const { return p_; }
 
   /// Forces the mode and submode (MOOS's avoid_mode / avoid_submode parameters).
@@ -118,6 +121,8 @@ class ModeClassifier {
   bool have_ref_ = false;
   double ref_heading_ = 0;
   double ref_speed_ = 0;
+  double turned_ = 0;
+  double last_heading_ = 0;
 };
 
 }  // namespace forehand::colregs

@@ -140,6 +140,14 @@ bool within(const cpa::BeamPassing& b, double horizon) { return b.passes && b.ti
 }  // namespace
 
 ivp::Mask no_port_alteration(const ivp::Domain& d, double ref, double tol) { return course_mask(d, ref, tol, -1); }
+
+ivp::Mask within_total_turn(const ivp::Domain& d, double heading, double turned, double max) {
+  ivp::Mask m(d.course.n, d.speed.n);
+  for (int ci = 0; ci < d.course.n; ++ci) {
+    m.row(ci).setConstant(max >= 360 || std::fabs(turned + geom::angle180(d.course.value(ci) - heading)) <= max);
+  }
+  return m;
+}
 ivp::Mask no_starboard_alteration(const ivp::Domain& d, double ref, double tol) { return course_mask(d, ref, tol, 1); }
 
 ivp::Mask headon_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s, double ref,
@@ -319,7 +327,12 @@ ModeObjective mode_objective(const ivp::Domain& d, const cpa::CourseTable& cours
     return out;
   }
   out.status = rule && safety && !(rule->allowed && safe).any() ? ObjectiveStatus::relaxed_to_cpa : ObjectiveStatus::ok;
+  // In this order: the solver drops the margin before the bound on the total turn.
   if (giveway_role) out.constraints.push_back({ivp::Tier::ample, cpa >= max_u, "CPA >= " + fixed1(max_u) + " m"});
+  if (!standing_on && modes.has_ref() && p.max_alteration < 360) {
+    out.constraints.push_back({ivp::Tier::ample, within_total_turn(d, s.os.heading, modes.turned(), p.max_alteration),
+                               "total turn <= " + fixed1(p.max_alteration) + " deg (turned " + fixed1(modes.turned()) + ")"});
+  }
   if (rule) out.constraints.push_back(std::move(*rule));
   if (safety) out.constraints.push_back({ivp::Tier::safety, std::move(safe), "CPA >= " + fixed1(min_u) + " m"});
   if (out.values.size() > 0 && out.values.maxCoeff() > 0) out.values = ivp::normalized(out.values, 0, 100);

@@ -62,6 +62,11 @@ ivp::Mask no_port_alteration(const ivp::Domain& d, double ref, double tol);
 /// Courses that are not an alteration to starboard of `ref` (every speed).
 ivp::Mask no_starboard_alteration(const ivp::Domain& d, double ref, double tol);
 
+/// Courses that keep ownship's total turn within `max` deg either way (every speed): ownship at
+/// `heading` has turned `turned` deg (unwrapped, + starboard) since the reference, and a course
+/// adds its shortest turn from `heading`. Every course when max >= 360.
+ivp::Mask within_total_turn(const ivp::Domain& d, double heading, double turned, double max);
+
 /// Rule 14: no alteration to port, no starboard-to-starboard pass of the contact's beam, and
 /// (ownship on the contact's port side) no crossing of the contact's bow.
 ivp::Mask headon_rule(const ivp::Domain& d, const cpa::CourseTable& courses, const ContactState& s, double ref,
@@ -105,7 +110,10 @@ struct ModeObjective {
   /// * rule: the mode's rule mask (headon, giveway, overtaking; in extremis: no turn towards the
   ///   contact's side, Rule 17(c));
   /// * ample: CPA >= max_util_cpa_dist, for the give-way roles (headon, giveway, overtaking): the
-  ///   give-way vessel acts early and substantially (Rules 8, 16) when it can.
+  ///   give-way vessel acts early and substantially (Rules 8, 16) when it can; and, after it (so
+  ///   dropped later), in every mode but stand-on once the reference is set: the total turn within
+  ///   max_alteration (within_total_turn), so that ownship unwinds rather than going round (a
+  ///   round turn is poor seamanship where a speed reduction or a smaller turn will do).
   std::vector<ivp::Constraint> constraints;
   std::string reason;
 };

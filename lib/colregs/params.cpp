@@ -51,6 +51,7 @@ void ColregsParams::validate() const {
   finite("overtaking_bng_range", overtaking_bng_range);
   finite("port_turn_tolerance", port_turn_tolerance);
   finite("inextremis_range", inextremis_range);
+  finite("max_alteration", max_alteration);
 
   if (pwt < 0) reject("pwt", "must be >= 0", pwt);
   if (pwt_inner_dist < 0) reject("pwt_inner_dist", "must be >= 0", pwt_inner_dist);
@@ -81,6 +82,9 @@ void ColregsParams::validate() const {
   }
   if (port_turn_tolerance < 0 || port_turn_tolerance > 45) {
     reject("port_turn_tolerance", "must be in [0, 45]", port_turn_tolerance);
+  }
+  if (max_alteration < 90 || max_alteration > 360) {
+    reject("max_alteration", "must be in [90, 360]", max_alteration);
   }
 }
 

@@ -49,13 +49,20 @@ struct ColregsParams {
                                          // encounter's reference course is not an "alteration to
                                          // port" (grid step, PID overshoot); beyond it, forbidden
                                          // where the rules forbid turning to port
+  double max_alteration = 180;           // deg; Forehand's: no course that would take ownship's
+                                         // total turn since the encounter's reference course
+                                         // (unwrapped, the way the shortest turn goes) beyond this
+                                         // either way, while manoeuvring for the contact (every
+                                         // mode but stand-on). Past it ownship unwinds instead of
+                                         // going on round: no round turns. 360: off
 
   /// Throws std::invalid_argument naming the field and its allowed range when a value is out of
   /// range: every value finite; pwt >= 0; 0 <= pwt_inner_dist <= pwt_outer_dist <= completed_dist;
   /// 0 <= min_util_cpa_dist < max_util_cpa_dist; giveway_bow_dist == -1 or in
   /// [min_util_cpa_dist, max_util_cpa_dist] (MOOS clips it there; we refuse); turn_radius >= 0;
   /// time_on_leg > 0; headon_abs_relbng_thresh in [0, 90]; overtaking_bng_range in [0, 90];
-  /// port_turn_tolerance in [0, 45]; inextremis_range -1 or >= min_util_cpa_dist.
+  /// port_turn_tolerance in [0, 45]; inextremis_range -1 or >= min_util_cpa_dist;
+  /// max_alteration in [90, 360].
   /// The range within which the stand-on vessel may act (inextremis_range resolved).
   double standon_act_range() const {
     return inextremis_range < 0 ? (max_util_cpa_dist + pwt_outer_dist) / 2 : inextremis_range;

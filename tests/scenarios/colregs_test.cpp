@@ -7,7 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
+#include "colregs/evaluation.hpp"
 #include "geom/angles.hpp"
 #include "scenarios/support/encounter_run.hpp"
 
@@ -106,6 +110,96 @@ TEST(ColregsScenario, WithoutAvoidanceTheSameGeometriesCollide) {
   EXPECT_LT(run_encounter({a, b}, 150).cpa, 5);
   b = {"birch", {200, 0}, 270, {-300, 0}, 2, false};
   EXPECT_LT(run_encounter({a, b}, 150).cpa, 5);
+}
+
+
+// Thesis batch 6 (control, 756 s): nelson at 2.3 m/s heading east gives way to deb, a 4.4 m/s
+// ship from its starboard bow (relative bearing 70 deg, ownship 20 deg on deb's port bow, 60 m,
+// straight-line CPA 7 m), in the suite's kinematics; `crosser_avoids`: deb avoids too. (The round
+// turn itself needs batch 6's kinematics and deb's own in-extremis turn: the test after this one.)
+struct FastCrosser {
+  colregs::Encounter own_view;  // ownship's encounter with the crosser, from the evaluator
+  EncounterResult run;
+};
+
+FastCrosser slow_giveway_fast_crosser(bool crosser_avoids) {
+  // At t = 43.5 s ownship is at (0, 0) and the crosser at (20.7, -56.3), as at nelson's alert.
+  const EncounterVessel own{"nelson", {-100, 0}, 90, {400, 0}, 2.3, true, 2.3};
+  const EncounterVessel deb{"deb", {20.7, -56.3 - 4.4 * 43.5}, 0, {20.7, 400}, 4.4, crosser_avoids, 4.4};
+  FastCrosser out;
+  out.run = run_encounter({own, deb}, 160);
+  colregs::Tracks tracks;
+  const char* names[] = {"nelson", "deb"};
+  for (size_t i = 0; i < 2; ++i) {
+    for (const auto& s : out.run.tracks[i]) tracks[names[i]].push_back({s.t, s.pos.x(), s.pos.y(), s.heading, s.speed});
+  }
+  colregs::EvalParams ep;
+  ep.alert_range = 60;
+  ep.safe_cpa = 30;
+  ep.encounter_ownships = {"nelson"};
+  const colregs::EvalReport rep = colregs::evaluate(tracks, ep);
+  for (const auto& e : rep.encounters) {
+    if (e.contact == "deb") out.own_view = e;
+  }
+  return out;
+}
+
+TEST(ColregsScenario, SlowGiveWayVesselMakesNoRoundTurnForAFastCrosser) {
+  for (const bool avoids : {false, true}) {
+    const FastCrosser f = slow_giveway_fast_crosser(avoids);
+    const colregs::Encounter& e = f.own_view;
+    EXPECT_EQ(e.situation, colregs::Situation::crossing_giveway) << avoids;
+    EXPECT_FALSE(e.round_turn) << "crosser avoids " << avoids << ": " << describe(f.run);
+    EXPECT_GE(e.cpa, 20) << "crosser avoids " << avoids << ": " << describe(f.run);
+    ASSERT_TRUE(e.starboard_first.has_value()) << avoids;
+    EXPECT_TRUE(*e.starboard_first) << avoids;
+    std::printf("fast crosser (%s): CPA %.1f m, largest turn %+.0f deg, speed %+.0f %%\n",
+                avoids ? "avoids" : "holds", e.cpa, e.manoeuvre ? e.manoeuvre->course_change : 0.0,
+                e.manoeuvre ? 100 * e.manoeuvre->speed_change : 0.0);
+  }
+}
+
+// Nelson's encounter with deb in thesis batch 6 (control, the first 800 s), evaluated as
+// `forehand colregs` does; `max_alteration` (< 0: the mission's, i.e. the default) set on nelson.
+colregs::Encounter batch6_nelson_deb(double max_alteration) {
+  std::ifstream f(std::string(FOREHAND_SOURCE_DIR) + "/missions/thesis/batch6_control.yaml");
+  std::stringstream text;
+  text << f.rdbuf();
+  std::string yaml = text.str();
+  if (max_alteration >= 0) {  // nelson's is the first avd_colregs template of the file
+    const std::string key = "pwt_outer_dist: 60}";
+    const auto at = yaml.find(key);
+    if (at == std::string::npos) throw std::runtime_error("batch6_control.yaml: no avd_colregs template found");
+    yaml.insert(at + key.size() - 1, ", max_alteration: " + std::to_string(max_alteration));
+  }
+  const std::vector<std::string> names = {"nelson", "abe", "ben", "cal", "deb"};
+  const EncounterResult r = run_mission_text(yaml, names, 800);
+  colregs::Tracks tracks;
+  for (size_t i = 0; i < names.size(); ++i) {
+    for (const auto& s : r.tracks[i]) tracks[names[i]].push_back({s.t, s.pos.x(), s.pos.y(), s.heading, s.speed});
+  }
+  colregs::EvalParams ep;
+  ep.alert_range = 60;
+  ep.safe_cpa = 30;
+  ep.encounter_ownships = {"nelson"};
+  for (const auto& e : colregs::evaluate(tracks, ep).encounters) {
+    if (e.contact == "deb" && e.t_alert > 700) return e;
+  }
+  throw std::runtime_error("batch 6: no encounter of nelson with deb after 700 s");
+}
+
+TEST(ColregsScenario, Batch6SlowGiveWayVesselMakesNoRoundTurnForTheFastShip) {
+  // nelson (2.3 m/s) gives way to deb (4.5 m/s, from its starboard bow, 756 s): before the total
+  // turn was bounded it turned 180 deg to starboard, and, deb acting in extremis, on round through
+  // north: a 306 deg round turn (README, "COLREGS evaluation"). The control shows it again with the
+  // bound off.
+  const colregs::Encounter e = batch6_nelson_deb(-1);
+  EXPECT_EQ(e.situation, colregs::Situation::crossing_giveway);
+  EXPECT_FALSE(e.round_turn);
+  EXPECT_GE(e.cpa, 20);
+  ASSERT_TRUE(e.starboard_first.has_value());
+  EXPECT_TRUE(*e.starboard_first);
+  EXPECT_TRUE(batch6_nelson_deb(360).round_turn);
 }
 
 }  // namespace

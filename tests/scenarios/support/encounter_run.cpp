@@ -64,7 +64,9 @@ std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const
       s << "        - {type: avd_colregs, name: avdcol_, mode: SURVEYING, pwt: " << p.pwt
         << ", completed_dist: " << p.completed_dist << ", max_util_cpa_dist: " << p.max_util_cpa_dist
         << ", min_util_cpa_dist: " << p.min_util_cpa_dist << ", pwt_inner_dist: " << p.pwt_inner_dist
-        << ", pwt_outer_dist: " << p.pwt_outer_dist << "}\n";
+        << ", pwt_outer_dist: " << p.pwt_outer_dist;
+      if (p.max_alteration >= 0) s << ", max_alteration: " << p.max_alteration;
+      s << "}\n";
     }
   }
   return s.str();
@@ -72,7 +74,14 @@ std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const
 
 EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, double duration, const AvoidParams& p,
                               bool stop_when_clear) {
-  const mission::Mission m = mission::parse_mission(encounter_mission(vessels, p), "encounter.yaml");
+  std::vector<std::string> names;
+  for (const auto& v : vessels) names.push_back(v.name);
+  return run_mission_text(encounter_mission(vessels, p), names, duration, stop_when_clear ? p.completed_dist : -1);
+}
+
+EncounterResult run_mission_text(const std::string& yaml, const std::vector<std::string>& vessels, double duration,
+                                 double stop_when_clear_beyond) {
+  const mission::Mission m = mission::parse_mission(yaml, "encounter.yaml");
   host::InProcessHost h;
   tools::add_mission_apps(h, m);
   Watch w;
@@ -91,13 +100,13 @@ EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, doubl
     h.run(t);
     bool all = true;
     for (size_t i = 0; i < vessels.size(); ++i) {
-      auto it = w.nav.find(vessels[i].name);
+      auto it = w.nav.find(vessels[i]);
       if (it == w.nav.end()) {
         all = false;
         continue;
       }
       out.tracks[i].push_back({t, {it->second.x, it->second.y}, it->second.heading, it->second.speed,
-                               w.desired[vessels[i].name]});
+                               w.desired[vessels[i]]});
     }
     if (all && vessels.size() >= 2) {
       const double r = (out.tracks[0].back().pos - out.tracks[1].back().pos).norm();
@@ -105,7 +114,7 @@ EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, doubl
         out.cpa = r;
         out.cpa_time = t;
       }
-      if (stop_when_clear && t > out.cpa_time + 5 && r > 1.1 * p.completed_dist + 10) break;
+      if (stop_when_clear_beyond >= 0 && t > out.cpa_time + 5 && r > 1.1 * stop_when_clear_beyond + 10) break;
     }
   }
   h.finish();

@@ -24,6 +24,7 @@ struct EncounterVessel {
 struct AvoidParams {
   double pwt = 300, completed_dist = 70, max_util_cpa_dist = 30, min_util_cpa_dist = 10;
   double pwt_inner_dist = 20, pwt_outer_dist = 60;
+  double max_alteration = -1;  // deg; written only when >= 0 (else the behavior's default)
 };
 
 struct Sample {
@@ -50,5 +51,11 @@ std::string encounter_mission(const std::vector<EncounterVessel>& vessels, const
 /// their closest point and are opening beyond 1.1 x completed_dist (every avoidance completed).
 EncounterResult run_encounter(const std::vector<EncounterVessel>& vessels, double duration,
                               const AvoidParams& p = {}, bool stop_when_clear = false);
+
+/// The same for any mission text: the tracks of `vessels` (by name, in that order; vessels 0 and 1
+/// for cpa), up to `duration` s; with stop_when_clear_beyond >= 0, stops once vessels 0 and 1 are
+/// past their closest point and 1.1 x that + 10 m apart.
+EncounterResult run_mission_text(const std::string& yaml, const std::vector<std::string>& vessels, double duration,
+                                 double stop_when_clear_beyond = -1);
 
 }  // namespace forehand::scenario

@@ -334,6 +334,20 @@ TEST(ColregsModeSticky, ReferenceCourseIsOwnshipsAtEngagement) {
   EXPECT_DOUBLE_EQ(m.ref_heading(), 30);
 }
 
+TEST(ColregsModeSticky, TurnedIsUnwrappedFromTheReference) {
+  ModeClassifier m(kDefaults);
+  m.update(place(60, 300, 150, 2, 2, 30));  // out of range: no reference, nothing counted
+  EXPECT_DOUBLE_EQ(m.turned(), 0);
+  m.update(place(60, 300, 90, 2, 2, 30));  // engaged at 30
+  ASSERT_TRUE(m.has_ref());
+  EXPECT_DOUBLE_EQ(m.turned(), 0);
+  // Round to starboard in 80 deg steps: 110, 190, 270, 350, 70 (a full circle and 40 deg more).
+  for (const double h : {110.0, 190.0, 270.0, 350.0, 70.0}) m.update(place(60, 300, 90, 2, 2, h));
+  EXPECT_NEAR(m.turned(), 400, 1e-9);
+  m.update(place(60, 300, 90, 2, 2, 340));  // back 90 to port
+  EXPECT_NEAR(m.turned(), 310, 1e-9);
+}
+
 TEST(ColregsModeSticky, OvertakingKeptWhenOwnshipFallsBackAbaft) {
   ModeClassifier m(kDefaults);
   m.update(place(0, 180, 80, 3, 1));

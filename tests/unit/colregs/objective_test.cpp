@@ -288,6 +288,52 @@ TEST(ColregsObjective, OvertakingRulesOutTheWrongSideAndFollowing) {
   EXPECT_GT(best.speed, 1);
 }
 
+TEST(ColregsObjective, TotalTurnBoundUnwindsInsteadOfGoingRound) {
+  // Heading 270 after a 180 deg turn to starboard: going on to 031 (+121 the short way) would make
+  // 301 in all; 200 (-70) unwinds to 110. Before any turn every course is within 180.
+  const ivp::Mask m = within_total_turn(kDomain, 270, 180, 180);
+  EXPECT_FALSE(m(31, 0));
+  EXPECT_FALSE(m(0, 3));
+  EXPECT_TRUE(m(270, 0));
+  EXPECT_TRUE(m(200, 5));
+  EXPECT_TRUE(m(95, 2));  // 175 to port the short way: nearly back to the reference
+  EXPECT_FALSE(m(90, 2));  // dead astern counts as +180 (angle180's (-180, 180]): 360 in all
+  EXPECT_TRUE(within_total_turn(kDomain, 90, 0, 180).all());
+  EXPECT_TRUE(within_total_turn(kDomain, 270, 180, 360).all());
+  // -90 turned (to port), bound 90: only courses that turn back to starboard, up to +180.
+  const ivp::Mask port = within_total_turn(kDomain, 270, -90, 90);
+  EXPECT_FALSE(port(269, 0));
+  EXPECT_TRUE(port(0, 0));
+  EXPECT_TRUE(port(90, 0));
+}
+
+TEST(ColregsObjective, TotalTurnBoundComesAfterTheMarginAndNotForStandOn) {
+  // Give way to a crosser from starboard: the margin, then the total turn (both ample, the margin
+  // dropped first), then the rule, then safety.
+  ModeClassifier modes(kDefaults);
+  const ContactState s = contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2});
+  modes.update(s);
+  ASSERT_EQ(modes.mode(), Mode::giveway);
+  const ModeObjective of = mode_objective(kDomain, kCourses, kDefaults, modes, s);
+  ASSERT_EQ(of.constraints.size(), 4u);
+  EXPECT_EQ(of.constraints[0].tier, ivp::Tier::ample);
+  EXPECT_NE(of.constraints[0].what.find("CPA"), std::string::npos) << of.constraints[0].what;
+  EXPECT_EQ(of.constraints[1].tier, ivp::Tier::ample);
+  EXPECT_NE(of.constraints[1].what.find("total turn"), std::string::npos) << of.constraints[1].what;
+  EXPECT_EQ(of.constraints[2].tier, ivp::Tier::rule);
+  EXPECT_EQ(of.constraints[3].tier, ivp::Tier::safety);
+  // Off at 360.
+  ColregsParams off = kDefaults;
+  off.max_alteration = 360;
+  EXPECT_EQ(mode_objective(kDomain, kCourses, off, modes, s).constraints.size(), 3u);
+  // Standing on: course and speed kept, no constraint at all.
+  ModeClassifier standon(kDefaults);
+  const ContactState p = contact_state(Track{{0, 0}, 0, 2}, Track{95 * geom::heading_vector(315), 90, 2});
+  standon.update(p);
+  ASSERT_EQ(standon.mode(), Mode::standon);
+  EXPECT_TRUE(mode_objective(kDomain, kCourses, kDefaults, standon, p).constraints.empty());
+}
+
 TEST(ColregsObjective, NoSafeOptionIsAnError) {
   // A contact 12 m ahead closing at 20 m/s: within 0.6 s it is on us, and at <= 5 m/s we cannot
   // open 10 m in time on any course.

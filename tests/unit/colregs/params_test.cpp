@@ -27,6 +27,7 @@ TEST(ColregsParams, DefaultsAreMoos) {
   // Forehand's own: the port-turn tolerance, and the stand-on vessel may act from halfway between
   // max_util_cpa_dist and pwt_outer_dist.
   EXPECT_EQ(p.port_turn_tolerance, 5);
+  EXPECT_EQ(p.max_alteration, 180);
   EXPECT_EQ(p.inextremis_range, -1);
   EXPECT_DOUBLE_EQ(p.standon_act_range(), 87.5);
   EXPECT_NO_THROW(p.validate());
@@ -87,6 +88,11 @@ INSTANTIATE_TEST_SUITE_P(
                 "[0, 45]"},
         BadCase{"PortTurnToleranceNan", [](ColregsParams& p) { p.port_turn_tolerance = std::nan(""); },
                 "port_turn_tolerance", "finite"},
+        BadCase{"MaxAlterationBelow90", [](ColregsParams& p) { p.max_alteration = 60; }, "max_alteration", "[90, 360]"},
+        BadCase{"MaxAlterationAbove360", [](ColregsParams& p) { p.max_alteration = 400; }, "max_alteration",
+                "[90, 360]"},
+        BadCase{"MaxAlterationNan", [](ColregsParams& p) { p.max_alteration = std::nan(""); }, "max_alteration",
+                "finite"},
         BadCase{"InextremisRangeInsideMinUtil", [](ColregsParams& p) { p.inextremis_range = 5; }, "inextremis_range",
                 ">= min_util_cpa_dist"},
         BadCase{"NanPwt", [](ColregsParams& p) { p.pwt = std::nan(""); }, "pwt", "finite"},

@@ -51,6 +51,10 @@ void visit(V& v, AvdColregsConfig& c) {
   v("port_turn_tolerance", p.port_turn_tolerance,
     "degrees to port of the encounter's reference course that do not count as a port alteration",
     Limits::between(0, 45));
+  v("max_alteration", p.max_alteration,
+    "no course that takes the total turn since the encounter's reference course beyond this either way, "
+    "degrees (360: off; no round turns)",
+    Limits::between(90, 360));
   v("alert_range", c.alert_range, "spawn when a contact comes this close, metres (-1: pwt_outer_dist)",
     Limits::at_least(-1));
   v("cpa_range", c.cpa_range, "... or this close with a CPA inside alert_range, metres (-1: completed_dist)",
