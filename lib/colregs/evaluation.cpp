@@ -165,16 +165,30 @@ Pass find_pass(const std::vector<TrackPoint>& own, const std::vector<TrackPoint>
   return pass;
 }
 
-// The window of the manoeuvre's size: from its start to the CPA (after it ownship resumes its
-// course, which is no part of the avoidance), at most manoeuvre_window; a manoeuvre starting after
-// the CPA gets the whole manoeuvre_window.
-std::optional<Manoeuvre> find_manoeuvre(const Window& w, double t_cpa, const EvalParams& p) {
-  const double v0 = w.os.front().speed;
+// Whether ownship's heading and speed stay within the manoeuvre noise band of sample `at` over
+// the steady_time before it (samples of the whole track).
+bool steady_before(const std::vector<TrackPoint>& own, size_t at, const EvalParams& p) {
+  const TrackPoint& ref = own[at];
+  const double band = std::max(p.speed_change_frac * ref.speed, p.min_speed_change);
+  for (size_t j = at; j-- > 0 && own[j].t >= ref.t - p.steady_time;) {
+    if (std::fabs(geom::angle180(own[j].heading - ref.heading)) > p.course_change) return false;
+    if (std::fabs(own[j].speed - ref.speed) > band) return false;
+  }
+  return true;
+}
+
+// The first departure from the state at w.os[from] (heading w.turned[from], its speed). The window
+// of the manoeuvre's size: from its start to the CPA (after it ownship resumes its course, which is
+// no part of the avoidance), at most manoeuvre_window; a manoeuvre starting after the CPA gets the
+// whole manoeuvre_window.
+std::optional<Manoeuvre> find_manoeuvre(const Window& w, size_t from, double t_cpa, const EvalParams& p) {
+  const double v0 = w.os[from].speed;
+  const double h0 = w.turned[from];
   const double speed_band = std::max(p.speed_change_frac * v0, p.min_speed_change);
-  // Relative to the alert speed; from (nearly) rest, relative to min_speed_change instead.
+  // Relative to the starting speed; from (nearly) rest, relative to min_speed_change instead.
   const double speed_base = std::max(v0, p.min_speed_change);
-  size_t k = 0;
-  while (k < w.os.size() && std::fabs(w.turned[k]) <= p.course_change && std::fabs(w.os[k].speed - v0) <= speed_band) ++k;
+  size_t k = from;
+  while (k < w.os.size() && std::fabs(w.turned[k] - h0) <= p.course_change && std::fabs(w.os[k].speed - v0) <= speed_band) ++k;
   if (k == w.os.size()) return std::nullopt;
   Manoeuvre m;
   m.t = w.os[k].t;
@@ -182,10 +196,11 @@ std::optional<Manoeuvre> find_manoeuvre(const Window& w, double t_cpa, const Eva
   m.side = Side::speed;
   const double until = t_cpa > m.t ? std::min(t_cpa, m.t + p.manoeuvre_window) : m.t + p.manoeuvre_window;
   for (size_t j = k; j < w.os.size() && w.os[j].t <= until; ++j) {
+    const double turned = w.turned[j] - h0;
     const double dv = (w.os[j].speed - v0) / speed_base;
-    if (std::fabs(w.turned[j]) > std::fabs(m.course_change)) m.course_change = w.turned[j];
+    if (std::fabs(turned) > std::fabs(m.course_change)) m.course_change = turned;
     if (std::fabs(dv) > std::fabs(m.speed_change)) m.speed_change = dv;
-    if (m.side == Side::speed && std::fabs(w.turned[j]) > p.course_change) m.side = w.turned[j] > 0 ? Side::starboard : Side::port;
+    if (m.side == Side::speed && std::fabs(turned) > p.course_change) m.side = turned > 0 ? Side::starboard : Side::port;
   }
   m.apparent = std::fabs(m.course_change) >= p.apparent_course || std::fabs(m.speed_change) >= p.apparent_speed_frac;
   return m;
@@ -256,7 +271,15 @@ Encounter evaluate_one(const std::string& own_name, const std::vector<TrackPoint
   e.pass = find_pass(own, contact, e.t_alert, p);
   e.collision = e.cpa <= p.collision_range;
 
-  e.manoeuvre = find_manoeuvre(w, e.t_cpa, p);
+  // A manoeuvre under way at the alert is not this encounter's: search from where ownship is
+  // steady again (header comment), else, never steady, from the alert as before.
+  e.manoeuvring_at_alert = !steady_before(own, i0, p);
+  size_t from = 0;
+  if (e.manoeuvring_at_alert) {
+    while (from < w.os.size() && !steady_before(own, i0 + from, p)) ++from;
+    if (from == w.os.size()) from = 0;
+  }
+  e.manoeuvre = find_manoeuvre(w, from, e.t_cpa, p);
   // The side rules judge an avoiding manoeuvre: one that starts after the CPA resumes the course.
   const bool avoiding = e.manoeuvre && e.manoeuvre->t <= e.t_cpa;
   if (avoiding && (e.situation == Situation::headon || e.situation == Situation::crossing_giveway)) {
@@ -357,6 +380,7 @@ void EvalParams::validate() const {
       {"manoeuvre_window", manoeuvre_window}, {"apparent_course", apparent_course},
       {"apparent_speed_frac", apparent_speed_frac}, {"prompt_time", prompt_time},
       {"late_time", late_time},             {"round_turn", round_turn},
+      {"steady_time", steady_time},
       {"thrash_swing", thrash_swing},       {"thrash_time", thrash_time}};
   for (const auto& [name, v] : all)
     if (!std::isfinite(v)) throw std::invalid_argument(std::string(name) + " must be a finite number");
@@ -375,6 +399,7 @@ void EvalParams::validate() const {
   need(manoeuvre_window > 0, "manoeuvre_window must be > 0");
   need(prompt_time >= 0 && prompt_time < late_time, "need 0 <= prompt_time < late_time");
   need(round_turn > 0 && thrash_swing > 0 && thrash_time > 0, "round_turn, thrash_swing and thrash_time must be > 0");
+  need(steady_time > 0, "steady_time must be > 0");
 }
 
 EvalReport evaluate(const Tracks& tracks, const EvalParams& p) {

@@ -33,7 +33,14 @@
 // First manoeuvre. The first ownship sample at or after the alert whose heading differs from the
 //   alert-time heading by more than course_change (5 deg) or whose speed differs from the alert-time
 //   speed by more than max(speed_change_frac x that speed, min_speed_change) (20 %, 0.2 m/s): the
-//   noise band of a vessel that holds course. Its side is the sign of the first heading departure
+//   noise band of a vessel that holds course. A manoeuvre already under way at the alert (the
+//   heading or speed outside that band of the alert-time values somewhere in the steady_time (5 s)
+//   before it; e.g. a give-way turn for another contact) is not this encounter's: the search then
+//   starts once ownship is steady again (the first sample at or after the alert whose preceding
+//   steady_time s all lie within the band of it) and measures departures, and the manoeuvre's size,
+//   from there; the encounter is flagged manoeuvring_at_alert. Should ownship never steady within
+//   the encounter, the manoeuvre under way counts (from the alert-time values, as without it) and
+//   the flag says so. Its side is the sign of the first heading departure
 //   beyond course_change within the manoeuvre window (+ = starboard), or "speed" when the heading
 //   stays inside it. The window runs from the start to the CPA (after it a vessel resumes its
 //   course, no part of the avoidance), at most manoeuvre_window (60 s), the whole 60 s for a
@@ -143,6 +150,7 @@ struct EvalParams {
   double prompt_time = 10;
   double late_time = 60;
   double round_turn = 300;
+  double steady_time = 5;
   double thrash_swing = 90;
   double thrash_time = 10;
   /// Evaluate only these vessels as ownship (every vessel is still a contact); empty = all.
@@ -154,7 +162,7 @@ struct EvalParams {
   /// 0 <= collision_range < safe_cpa; alert_range > 0; release_factor, pass_range_factor >= 1; in_extremis_range >= 0;
   /// headon_bearing in [0, 90]; beam_sector in [0, 90]; course_change, apparent_course > 0;
   /// speed_change_frac, min_speed_change, apparent_speed_frac >= 0; manoeuvre_window > 0;
-  /// 0 <= prompt_time < late_time; round_turn > 0; thrash_swing > 0; thrash_time > 0.
+  /// 0 <= prompt_time < late_time; round_turn > 0; steady_time > 0; thrash_swing > 0; thrash_time > 0.
   void validate() const;
 };
 
@@ -187,6 +195,9 @@ struct Encounter {
   Situation situation = Situation::safe;
   Role role = Role::none;
   std::optional<Manoeuvre> manoeuvre;  // none: ownship held course and speed
+  /// Ownship was already manoeuvring at the alert (header comment: the first manoeuvre is then
+  /// searched from where it is steady again).
+  bool manoeuvring_at_alert = false;
   double cpa = 0;    // m, true minimum range over the encounter
   double t_cpa = 0;  // s
   Pass pass = Pass::none;

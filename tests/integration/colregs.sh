@@ -55,9 +55,28 @@ want_rc 3 "no encounters"
 # Bad arguments and unreadable input: exit 1 (2 means collisions here), the problem named.
 col "$RUN" --alert-range 0
 want_rc 1 "--alert-range 0"
-grep -qF -- "--alert-range 0: must be a number > 0" "$WORK/err" || fail "--alert-range 0: $(cat "$WORK/err")"
+grep -qF -- "--alert-range: 0 is out of range; allowed: a number > 0" "$WORK/err" || fail "--alert-range 0: $(cat "$WORK/err")"
 col "$RUN" --alert-range lots
 want_rc 1 "--alert-range lots"
+# The other thresholds: each checked on its own (NaN, negative), and together.
+col "$RUN" --safe-cpa nan
+want_rc 1 "--safe-cpa nan"
+grep -qF -- "--safe-cpa: 'nan' is not a finite number" "$WORK/err" || fail "--safe-cpa nan: $(cat "$WORK/err")"
+col "$RUN" --collision-range -1
+want_rc 1 "--collision-range -1"
+grep -qF -- "--collision-range: -1 is out of range; allowed: a number >= 0" "$WORK/err" || fail "--collision-range -1: $(cat "$WORK/err")"
+col "$RUN" --safe-cpa 5 --collision-range 6
+want_rc 1 "--collision-range above --safe-cpa"
+grep -qF -- "--collision-range 6 must be below --safe-cpa 5" "$WORK/err" || fail "collision above safe: $(cat "$WORK/err")"
+col "$RUN" --headon-bearing 100
+want_rc 1 "--headon-bearing 100"
+col "$RUN" --collision-range 40  # above the mission's safe_cpa (30): the evaluation says why
+want_rc 1 "--collision-range 40"
+grep -qF "need 0 <= collision_range < safe_cpa" "$WORK/err" || fail "--collision-range 40: $(cat "$WORK/err")"
+col "$RUN" --safe-cpa 20 --in-extremis-range 25 --apparent-course 45 --round-turn 200
+want_rc 0 "thresholds given"
+grep -qE "^  ownship alder: alert_range 60.0 m, safe_cpa 20.0 m, collision_range 5.0 m, in_extremis_range 25.0 m \(.*--safe-cpa, --in-extremis-range, --apparent-course, --round-turn\)" "$WORK/out" \
+  || fail "thresholds not applied: $(cat "$WORK/out")"
 col "$WORK/no_such_run"
 want_rc 1 "missing run"
 grep -qF "no_such_run: no such directory" "$WORK/err" || fail "missing run: $(cat "$WORK/err")"

@@ -99,6 +99,31 @@ colregs::Tracks eval_tracks(const std::vector<EncounterVessel>& vessels, const E
   return out;
 }
 
+// Whether the stand-on encounter e's first manoeuvre serves another encounter where the rules
+// ask ownship to act when it starts: one in which ownship gives way (from its alert to its CPA), or
+// one in which it stands on and the other vessel is within the in-extremis range (Rule 17(b)). One
+// manoeuvre for two obligations; the evaluator judges each encounter alone.
+bool serves_another(const colregs::EvalReport& rep, const colregs::Encounter& e, const colregs::EvalParams& p,
+                    const std::vector<EncounterVessel>& vessels, const EncounterResult& r) {
+  if (!e.manoeuvre) return false;
+  const double t = e.manoeuvre->t;
+  const auto range_at = [&](const std::string& contact) {
+    for (size_t i = 1; i < vessels.size(); ++i) {
+      if (vessels[i].name != contact) continue;
+      for (size_t k = 0; k < r.tracks[0].size() && k < r.tracks[i].size(); ++k) {
+        if (r.tracks[0][k].t >= t) return (r.tracks[0][k].pos - r.tracks[i][k].pos).norm();
+      }
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  for (const auto& o : rep.encounters) {
+    if (&o == &e || o.ownship != e.ownship || t < o.t_alert) continue;
+    if (o.role == colregs::Role::giveway && t <= o.t_cpa) return true;
+    if (o.role == colregs::Role::standon && t <= o.t_end && range_at(o.contact) <= p.in_extremis_range) return true;
+  }
+  return false;
+}
+
 CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<EncounterVessel>& vessels,
                  const EncounterResult& r) {
   CaseResult out;
@@ -149,9 +174,11 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<Encou
   for (const auto& e : rep.encounters) {
     out.situations += (out.situations.empty() ? "" : ", ") + e.contact + " " + std::string(colregs::to_string(e.situation));
     if (e.starboard_first && !*e.starboard_first) why.push_back("first alteration to port for " + e.contact);
-    // With one target, a manoeuvre before the act range breaks Rule 17(a)(i). With several, an
-    // earlier manoeuvre may serve another target's obligation, which the evaluator cannot tell.
-    if (c.targets.size() == 1 && e.stand_on_kept && !*e.stand_on_kept) {
+    // A manoeuvre before the act range breaks Rule 17(a)(i). With several targets, one already
+    // under way at this target's alert (for another target's obligation) is not this encounter's:
+    // the evaluator judges from where ownship is steady again (manoeuvring_at_alert); and one that
+    // is another encounter's own first manoeuvre where the rules ask for it there is excused.
+    if (e.stand_on_kept && !*e.stand_on_kept && !serves_another(rep, e, suite_eval_params(), vessels, r)) {
       why.push_back("stand-on acted early for " + e.contact);
     }
     if (e.round_turn) why.push_back("round turn with " + e.contact);

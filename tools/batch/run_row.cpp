@@ -90,7 +90,7 @@ nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& s, const st
 }
 
 void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship) {
-  const auto a = colregs::analyse({run_dir.string()}, {ownship, std::nullopt});
+  const auto a = colregs::analyse({run_dir.string()}, {ownship, {}});
   auto& m = row["metrics"];
   const auto& t = a.totals;
   const bool ok = a.errors.empty();

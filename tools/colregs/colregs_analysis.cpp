@@ -1,6 +1,7 @@
 #include "tools/colregs/colregs_analysis.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include "encounter/encounter_detector.hpp"
 #include "mission/config_error.hpp"
@@ -22,7 +23,26 @@ std::vector<vehicles::AvdColregsConfig> templates_of(const mission::Mission& m, 
 
 }  // namespace
 
-OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, std::optional<double> alert_range,
+void Thresholds::apply(eval::EvalParams& p, std::string& from) const {
+  const std::tuple<const std::optional<double>&, double&, const char*> all[] = {
+      {alert_range, p.alert_range, "--alert-range"},
+      {safe_cpa, p.safe_cpa, "--safe-cpa"},
+      {collision_range, p.collision_range, "--collision-range"},
+      {in_extremis_range, p.in_extremis_range, "--in-extremis-range"},
+      {headon_bearing, p.headon_bearing, "--headon-bearing"},
+      {course_change, p.course_change, "--course-change"},
+      {speed_change_frac, p.speed_change_frac, "--speed-change"},
+      {apparent_course, p.apparent_course, "--apparent-course"},
+      {apparent_speed_frac, p.apparent_speed_frac, "--apparent-speed"},
+      {round_turn, p.round_turn, "--round-turn"}};
+  for (const auto& [given, field, option] : all) {
+    if (!given) continue;
+    field = *given;
+    from += std::string(", ") + option;
+  }
+}
+
+OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, const Thresholds& set,
                              std::vector<std::string>& warnings) {
   OwnshipParams out{vessel, {}, "defaults"};
   if (m) {
@@ -49,10 +69,7 @@ OwnshipParams ownship_params(const mission::Mission* m, const std::string& vesse
       warnings.push_back(m->file + ": ownship " + vessel + ": " + e.what() + "; it is evaluated with the defaults");
     }
   }
-  if (alert_range) {
-    out.params.alert_range = *alert_range;
-    out.from += ", --alert-range";
-  }
+  set.apply(out.params, out.from);
   return out;
 }
 
@@ -89,13 +106,13 @@ Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
     for (const auto& [name, track] : tracks.tracks) {
       if (!o.ownship.empty() && name != o.ownship) continue;
       ownship_seen = true;
-      OwnshipParams op = ownship_params(m, name, o.alert_range, a.warnings);
+      OwnshipParams op = ownship_params(m, name, o.set, a.warnings);
       op.params.encounter_ownships = {name};
       op.params.ignored_pairs = r.ignored_pairs;
       try {
         const auto report = eval::evaluate(tracks.tracks, op.params);
         r.encounters.insert(r.encounters.end(), report.encounters.begin(), report.encounters.end());
-      } catch (const std::invalid_argument& e) {  // bad --alert-range; tracks are clean by construction
+      } catch (const std::invalid_argument& e) {  // thresholds that do not fit together; tracks are clean
         a.errors.push_back(input + ": " + name + ": " + e.what());
       }
       r.ownships.push_back(std::move(op));

@@ -13,9 +13,27 @@ namespace forehand::tools::colregs {
 
 namespace eval = forehand::colregs;
 
+/// Thresholds given on the command line: each one set overrides the mission's value and the
+/// default for every ownship (EvalParams, lib/colregs/evaluation.hpp, for meanings and limits).
+struct Thresholds {
+  std::optional<double> alert_range;          // m
+  std::optional<double> safe_cpa;             // m
+  std::optional<double> collision_range;      // m
+  std::optional<double> in_extremis_range;    // m
+  std::optional<double> headon_bearing;       // deg
+  std::optional<double> course_change;        // deg: a manoeuvre starts beyond this
+  std::optional<double> speed_change_frac;    // fraction: ... or beyond this speed change
+  std::optional<double> apparent_course;      // deg: "readily apparent" from this course change
+  std::optional<double> apparent_speed_frac;  // fraction: ... or from this speed change
+  std::optional<double> round_turn;           // deg
+
+  /// Sets every given threshold in p and appends ", --<option>" for each to `from`.
+  void apply(eval::EvalParams& p, std::string& from) const;
+};
+
 struct Options {
-  std::string ownship;                // empty: every vessel is an ownship
-  std::optional<double> alert_range;  // set: overrides every mission value, m (> 0)
+  std::string ownship;  // empty: every vessel is an ownship
+  Thresholds set;       // command-line thresholds
 };
 
 /// Where an ownship's parameters came from, for the report's header.
@@ -45,9 +63,11 @@ struct Analysis {
 /// The parameters of `vessel` as ownship: the defaults, then from the mission (when given) the
 /// shoreside collisions block's collision_range and the vessel's first avd_colregs template:
 /// alert_range (its alert_range, or pwt_outer_dist when that is -1), safe_cpa and in_extremis_range
-/// (max_util_cpa_dist), then `alert_range` when set. A mission whose values do not make valid
-/// parameters adds a warning and keeps the defaults for them.
-OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, std::optional<double> alert_range,
+/// (max_util_cpa_dist; in_extremis_range: its standon_act_range()), then the thresholds `set`. A
+/// mission whose values do not make valid parameters adds a warning and keeps the defaults for
+/// them. (Thresholds that together are invalid, e.g. --collision-range above --safe-cpa, fail in
+/// evaluate(), an error of analyse().)
+OwnshipParams ownship_params(const mission::Mission* m, const std::string& vessel, const Thresholds& set,
                              std::vector<std::string>& warnings);
 
 /// The pairs of the mission's vessels that its shoreside collisions block's ignore_groups leaves

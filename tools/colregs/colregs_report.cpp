@@ -31,6 +31,7 @@ nlohmann::json encounter_json(const std::string& run, const Encounter& e) {
                    {"situation", str(to_string(e.situation))},
                    {"role", str(to_string(e.role))},
                    {"manoeuvre", nullptr},
+                   {"manoeuvring_at_alert", e.manoeuvring_at_alert},
                    {"cpa_m", e.cpa},
                    {"t_cpa", e.t_cpa},
                    {"pass", str(to_string(e.pass))},
@@ -68,6 +69,7 @@ std::string flags(const Encounter& e) {
   add(e.stand_on_kept == false, "stand-on-broken");
   add(e.round_turn, "round-turn");
   add(e.thrash, "thrash");
+  add(e.manoeuvring_at_alert, "under-way");
   return out.empty() ? "-" : out;
 }
 
@@ -186,7 +188,7 @@ std::string format_csv(const Analysis& a) {
       "run,t_alert,ownship,contact,situation,role,range_alert_m,predicted_cpa_m,manoeuvre_t,manoeuvre_range_m,side,"
       "course_change_deg,speed_change,apparent,cpa_m,t_cpa,pass,collision,starboard_first,"
       "port_turn_for_starboard_contact,stand_on_kept,round_turn,thrash,safety,delay,starboard,apparent_score,"
-      "stand_on,protocol,score\n";
+      "stand_on,protocol,score,manoeuvring_at_alert\n";
   const auto num = [](const std::optional<double>& v, int d) { return v ? fixed(*v, d) : std::string(); };
   const auto flag = [](const std::optional<bool>& v) { return v ? std::string(*v ? "1" : "0") : std::string(); };
   for (const auto& r : a.runs) {
@@ -203,7 +205,8 @@ std::string format_csv(const Analysis& a) {
              str(to_string(e.pass)) + "," + flag(e.collision) + "," + flag(e.starboard_first) + "," +
              flag(e.port_turn_for_starboard_contact) + "," + flag(e.stand_on_kept) + "," + flag(e.round_turn) + "," +
              flag(e.thrash) + "," + fixed(s.safety, 4) + "," + num(s.delay, 4) + "," + num(s.starboard, 4) + "," +
-             num(s.apparent, 4) + "," + num(s.stand_on, 4) + "," + fixed(s.protocol, 4) + "," + fixed(s.score, 4) + "\n";
+             num(s.apparent, 4) + "," + num(s.stand_on, 4) + "," + fixed(s.protocol, 4) + "," + fixed(s.score, 4) + "," +
+             flag(e.manoeuvring_at_alert) + "\n";
     }
   }
   return out;

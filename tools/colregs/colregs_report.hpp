@@ -18,6 +18,7 @@ namespace forehand::tools::colregs {
 ///                    "os_cn_rel_bng_deg", "cn_os_rel_bng_deg", "predicted_cpa_m", "situation", "role",
 ///                    "manoeuvre": null | {"t", "range_m", "side", "course_change_deg",
 ///                                         "speed_change", "apparent"},
+///                    "manoeuvring_at_alert" (bool: a manoeuvre was under way at the alert),
 ///                    "cpa_m", "t_cpa", "pass", "collision", "starboard_first" (null | bool),
 ///                    "port_turn_for_starboard_contact", "stand_on_kept" (null | bool), "round_turn",
 ///                    "thrash", "scores": {"safety", "delay", "starboard", "apparent", "stand_on"

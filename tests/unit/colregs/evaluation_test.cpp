@@ -221,6 +221,59 @@ TEST(ColregsEvalSituation, CrossingStandOnHeldAndBroken) {
   EXPECT_EQ(only(evaluate(late, own_only()), "os").stand_on_kept, true);
 }
 
+// The port crosser of CrossingStandOnHeldAndBroken, with ownship swinging from 0 to 40 deg in 10 deg
+// steps a second from t 27 (say, for another contact): a manoeuvre under way at the alert (t 29 or
+// 30), then `after` (legs from t 31).
+Tracks standon_swinging(const std::vector<Leg>& after) {
+  std::vector<Leg> legs{{27, 0, 2}, {28, 10, 2}, {29, 20, 2}, {30, 30, 2}, {31, 40, 2}};
+  legs.insert(legs.end(), after.begin(), after.end());
+  return {{"os", sail(0, 0, legs)}, {"cn", sail(-100, 100, {{100, 90, 2}})}};
+}
+
+TEST(ColregsEvalManoeuvre, UnderWayAtTheAlertIsNotThisEncountersManoeuvre) {
+  // The swing ends on 40 at t 30 and ownship holds it: no manoeuvre of its own for this contact,
+  // stand-on kept. (Measured from the alert-time heading, the swing's end used to be the first
+  // manoeuvre, at about 50 m: stand-on broken.)
+  const Encounter held = only(evaluate(standon_swinging({{100, 40, 2}}), own_only()), "os");
+  EXPECT_EQ(held.situation, Situation::crossing_standon);
+  EXPECT_TRUE(held.manoeuvring_at_alert);
+  EXPECT_FALSE(held.manoeuvre);
+  EXPECT_EQ(held.stand_on_kept, true);
+
+  // Steady on 40 from t 31, then a turn to 90 at t 38 (range 39 m, outside the 30 m in-extremis
+  // range): that is the first manoeuvre, measured from 40, and it breaks stand-on.
+  const Encounter broke = only(evaluate(standon_swinging({{38, 40, 2}, {100, 90, 2}}), own_only()), "os");
+  EXPECT_TRUE(broke.manoeuvring_at_alert);
+  ASSERT_TRUE(broke.manoeuvre);
+  EXPECT_DOUBLE_EQ(broke.manoeuvre->t, 38);
+  EXPECT_EQ(broke.manoeuvre->side, Side::starboard);
+  EXPECT_NEAR(broke.manoeuvre->course_change, 50, 1e-9);
+  EXPECT_GT(broke.manoeuvre->range, 30);
+  EXPECT_EQ(broke.stand_on_kept, false);
+
+  // Steady at the alert (no change in the 5 s before it): not flagged, as before.
+  const Tracks steady{{"os", sail(0, 0, {{32, 0, 2}, {100, 90, 2}})}, {"cn", sail(-100, 100, {{100, 90, 2}})}};
+  const Encounter s = only(evaluate(steady, own_only()), "os");
+  EXPECT_FALSE(s.manoeuvring_at_alert);
+  ASSERT_TRUE(s.manoeuvre);
+  EXPECT_DOUBLE_EQ(s.manoeuvre->t, 32);
+}
+
+TEST(ColregsEvalManoeuvre, NeverSteadyCountsTheManoeuvreUnderWayAndFlagsIt) {
+  // Turning on at 10 deg/s through the whole encounter: the manoeuvre under way counts, measured
+  // from the alert-time heading, and the encounter says so.
+  std::vector<Leg> spin;
+  for (int k = 1; k <= 70; ++k) spin.push_back({30.0 + k, 20.0 + 10 * k, 2});
+  const Encounter e = only(evaluate(standon_swinging(spin), own_only()), "os");
+  EXPECT_TRUE(e.manoeuvring_at_alert);
+  ASSERT_TRUE(e.manoeuvre);
+  // The first sample more than 5 deg from the alert's heading: 2 s after the alert at most.
+  EXPECT_GT(e.manoeuvre->t, e.t_alert);
+  EXPECT_LE(e.manoeuvre->t, e.t_alert + 2);
+  EXPECT_EQ(e.manoeuvre->side, Side::starboard);
+  EXPECT_GT(e.manoeuvre->course_change, 300);
+}
+
 TEST(ColregsEvalSituation, OvertakingAndBeingOvertaken) {
   // "fast" closes on "slow" from astern at 2 m/s: range 80 - 2t, alert at t 10.
   const Tracks t{{"fast", sail(0, 0, {{60, 0, 3}})}, {"slow", sail(0, 80, {{60, 0, 1}})}};
@@ -436,6 +489,11 @@ TEST(ColregsEvalInput, RejectsBadTracksAndParams) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p = {};
   p.late_time = p.prompt_time;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.steady_time = 0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.steady_time = NAN;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   EXPECT_NO_THROW(EvalParams{}.validate());
   EXPECT_TRUE(evaluate({}, {}).encounters.empty());

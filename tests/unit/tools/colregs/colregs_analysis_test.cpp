@@ -171,11 +171,11 @@ TEST(ColregsAnalysis, RunDirWithTheMissionsParameters) {
 
 TEST(ColregsAnalysis, AlertRangeOptionAndOwnshipFilter) {
   const auto run = crossing_run("options");
-  const Analysis a = analyse({run.string()}, {"a", 60.0});
+  const Analysis a = analyse({run.string()}, {"a", {.alert_range = 60.0}});
   ASSERT_EQ(a.totals.encounters, 1);
   EXPECT_DOUBLE_EQ(of(a, "a").t_alert, 29);  // sqrt(2) (100 - 2t) <= 60
   EXPECT_NE(a.runs[0].ownships[0].from.find("--alert-range"), std::string::npos);
-  const Analysis none = analyse({run.string()}, {"zed", std::nullopt});
+  const Analysis none = analyse({run.string()}, {"zed", {}});
   EXPECT_TRUE(any_warning(none, "--ownship zed: no such vessel"));
   EXPECT_EQ(exit_code(none), 3);
 }
@@ -186,15 +186,51 @@ TEST(ColregsAnalysis, MissionValuesThatMakeNoValidParametersWarn) {
   m.replace(m.find("max_util_cpa_dist: 25, min_util_cpa_dist: 10"), 44, "max_util_cpa_dist: 2, min_util_cpa_dist: 1");
   const auto mission = mission::parse_mission(m, "bad.yaml");
   std::vector<std::string> warnings;
-  const auto op = ownship_params(&mission, "a", std::nullopt, warnings);
+  const auto op = ownship_params(&mission, "a", {}, warnings);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("bad.yaml: ownship a: need 0 <= collision_range < safe_cpa"), std::string::npos) << warnings[0];
   EXPECT_EQ(op.from, "defaults");
   EXPECT_DOUBLE_EQ(op.params.safe_cpa, 30);
   // Without a mission: the defaults; --alert-range still applies.
-  const auto plain = ownship_params(nullptr, "a", 45.0, warnings);
+  const auto plain = ownship_params(nullptr, "a", {.alert_range = 45.0}, warnings);
   EXPECT_DOUBLE_EQ(plain.params.alert_range, 45);
   EXPECT_EQ(plain.from, "defaults, --alert-range");
+}
+
+TEST(ColregsAnalysis, CommandLineThresholdsOverrideTheMission) {
+  const auto mission = mission::parse_mission(kMission, "m.yaml");
+  std::vector<std::string> warnings;
+  Thresholds t;
+  t.safe_cpa = 20;
+  t.collision_range = 2;
+  t.in_extremis_range = 15;
+  t.headon_bearing = 8;
+  t.course_change = 3;
+  t.speed_change_frac = 0.1;
+  t.apparent_course = 45;
+  t.apparent_speed_frac = 0.3;
+  t.round_turn = 200;
+  const auto op = ownship_params(&mission, "a", t, warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_DOUBLE_EQ(op.params.alert_range, 80);  // the mission's: not given
+  EXPECT_DOUBLE_EQ(op.params.safe_cpa, 20);
+  EXPECT_DOUBLE_EQ(op.params.collision_range, 2);
+  EXPECT_DOUBLE_EQ(op.params.in_extremis_range, 15);
+  EXPECT_DOUBLE_EQ(op.params.headon_bearing, 8);
+  EXPECT_DOUBLE_EQ(op.params.course_change, 3);
+  EXPECT_DOUBLE_EQ(op.params.speed_change_frac, 0.1);
+  EXPECT_DOUBLE_EQ(op.params.apparent_course, 45);
+  EXPECT_DOUBLE_EQ(op.params.apparent_speed_frac, 0.3);
+  EXPECT_DOUBLE_EQ(op.params.round_turn, 200);
+  EXPECT_NE(op.from.find(", --safe-cpa, --collision-range, --in-extremis-range, --headon-bearing, --course-change, "
+                         "--speed-change, --apparent-course, --apparent-speed, --round-turn"),
+            std::string::npos)
+      << op.from;
+  // Thresholds that do not fit together fail in the evaluation, an error of the analysis.
+  Thresholds bad;
+  bad.collision_range = 50;  // above the mission's safe_cpa (25)
+  eval::EvalParams p = ownship_params(&mission, "a", bad, warnings).params;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
 TEST(ColregsAnalysis, BatchRowMetrics) {
