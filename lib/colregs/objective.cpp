@@ -329,7 +329,8 @@ ModeObjective mode_objective(const ivp::Domain& d, const cpa::CourseTable& cours
   out.status = rule && safety && !(rule->allowed && safe).any() ? ObjectiveStatus::relaxed_to_cpa : ObjectiveStatus::ok;
   // In this order: the solver drops the margin before the bound on the total turn.
   if (giveway_role) out.constraints.push_back({ivp::Tier::ample, cpa >= max_u, "CPA >= " + fixed1(max_u) + " m"});
-  if (!standing_on && modes.has_ref() && p.max_alteration < 360) {
+  // Only when it rules something out: a course adds at most 180 deg either way.
+  if (!standing_on && modes.has_ref() && std::fabs(modes.turned()) + 180 > p.max_alteration) {
     out.constraints.push_back({ivp::Tier::ample, within_total_turn(d, s.os.heading, modes.turned(), p.max_alteration),
                                "total turn <= " + fixed1(p.max_alteration) + " deg (turned " + fixed1(modes.turned()) + ")"});
   }

@@ -113,7 +113,8 @@ struct ModeObjective {
   ///   give-way vessel acts early and substantially (Rules 8, 16) when it can; and, after it (so
   ///   dropped later), in every mode but stand-on once the reference is set: the total turn within
   ///   max_alteration (within_total_turn), so that ownship unwinds rather than going round (a
-  ///   round turn is poor seamanship where a speed reduction or a smaller turn will do).
+  ///   round turn is poor seamanship where a speed reduction or a smaller turn will do); handed
+  ///   over only when it rules a course out (|turned| + 180 > max_alteration).
   std::vector<ivp::Constraint> constraints;
   std::string reason;
 };

@@ -311,9 +311,18 @@ TEST(ColregsObjective, TotalTurnBoundComesAfterTheMarginAndNotForStandOn) {
   // Give way to a crosser from starboard: the margin, then the total turn (both ample, the margin
   // dropped first), then the rule, then safety.
   ModeClassifier modes(kDefaults);
-  const ContactState s = contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2});
+  modes.update(contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2}));
+  ASSERT_EQ(modes.mode(), Mode::giveway);
+  // Not yet turned: no course can take the total turn beyond 180, so no bound is handed over.
+  EXPECT_EQ(mode_objective(kDomain, kCourses, kDefaults, modes,
+                           contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2}))
+                .constraints.size(),
+            3u);
+  // Turned 10 deg to starboard: the bound rules courses out and comes with the others.
+  const ContactState s = contact_state(Track{{0, 0}, 10, 2}, Track{78 * geom::heading_vector(45), 270, 2});
   modes.update(s);
   ASSERT_EQ(modes.mode(), Mode::giveway);
+  ASSERT_NEAR(modes.turned(), 10, 1e-9);
   const ModeObjective of = mode_objective(kDomain, kCourses, kDefaults, modes, s);
   ASSERT_EQ(of.constraints.size(), 4u);
   EXPECT_EQ(of.constraints[0].tier, ivp::Tier::ample);
