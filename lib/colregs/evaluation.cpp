@@ -271,11 +271,12 @@ Encounter evaluate_one(const std::string& own_name, const std::vector<TrackPoint
   e.pass = find_pass(own, contact, e.t_alert, p);
   e.collision = e.cpa <= p.collision_range;
 
-  // A manoeuvre under way at the alert is not this encounter's: search from where ownship is
-  // steady again (header comment), else, never steady, from the alert as before.
+  // A manoeuvre under way at the alert: for the stand-on role not this encounter's, so search from
+  // where ownship is steady again (header comment), else, never steady, from the alert; for the
+  // other roles it counts, from the alert.
   e.manoeuvring_at_alert = !steady_before(own, i0, p);
   size_t from = 0;
-  if (e.manoeuvring_at_alert) {
+  if (e.manoeuvring_at_alert && e.role == Role::standon) {
     while (from < w.os.size() && !steady_before(own, i0 + from, p)) ++from;
     if (from == w.os.size()) from = 0;
   }

@@ -35,12 +35,14 @@
 //   speed by more than max(speed_change_frac x that speed, min_speed_change) (20 %, 0.2 m/s): the
 //   noise band of a vessel that holds course. A manoeuvre already under way at the alert (the
 //   heading or speed outside that band of the alert-time values somewhere in the steady_time (5 s)
-//   before it; e.g. a give-way turn for another contact) is not this encounter's: the search then
-//   starts once ownship is steady again (the first sample at or after the alert whose preceding
-//   steady_time s all lie within the band of it) and measures departures, and the manoeuvre's size,
-//   from there; the encounter is flagged manoeuvring_at_alert. Should ownship never steady within
-//   the encounter, the manoeuvre under way counts (from the alert-time values, as without it) and
-//   the flag says so. Its side is the sign of the first heading departure
+//   before it; e.g. a turn for another contact) flags the encounter manoeuvring_at_alert. For the
+//   stand-on role it is not this encounter's (the course the stand-on vessel keeps is the one it
+//   settles on): the search starts once ownship is steady again (the first sample at or after the
+//   alert whose preceding steady_time s all lie within the band of it) and measures departures,
+//   and the manoeuvre's size, from there; should ownship never steady within the encounter, the
+//   manoeuvre under way counts. For the give-way role it counts, from the alert-time values: the
+//   give-way vessel is acting from the alert (Rule 16), and its side and size are what the contact
+//   sees. Its side is the sign of the first heading departure
 //   beyond course_change within the manoeuvre window (+ = starboard), or "speed" when the heading
 //   stays inside it. The window runs from the start to the CPA (after it a vessel resumes its
 //   course, no part of the avoidance), at most manoeuvre_window (60 s), the whole 60 s for a

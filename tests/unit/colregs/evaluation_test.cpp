@@ -259,6 +259,23 @@ TEST(ColregsEvalManoeuvre, UnderWayAtTheAlertIsNotThisEncountersManoeuvre) {
   EXPECT_DOUBLE_EQ(s.manoeuvre->t, 32);
 }
 
+TEST(ColregsEvalManoeuvre, UnderWayAtTheAlertCountsForTheGiveWayRole) {
+  // The starboard crosser (alert at t 29) with ownship already turning to starboard in 10 deg steps
+  // from t 26 up to 60 deg (say, for another contact): the give-way vessel is acting from the
+  // alert, and that turn is its manoeuvre, measured from the alert, flagged.
+  const Encounter e =
+      only(evaluate(crossing({{26, 0, 2}, {27, 10, 2}, {28, 20, 2}, {29, 30, 2}, {30, 40, 2}, {31, 50, 2}, {100, 60, 2}}),
+                    own_only()),
+           "os");
+  EXPECT_EQ(e.situation, Situation::crossing_giveway);
+  EXPECT_TRUE(e.manoeuvring_at_alert);
+  ASSERT_TRUE(e.manoeuvre);
+  EXPECT_LE(e.manoeuvre->t, e.t_alert + 2);
+  EXPECT_EQ(e.manoeuvre->side, Side::starboard);
+  EXPECT_EQ(e.starboard_first, true);
+  EXPECT_EQ(e.scores.delay, 1.0);
+}
+
 TEST(ColregsEvalManoeuvre, NeverSteadyCountsTheManoeuvreUnderWayAndFlagsIt) {
   // Turning on at 10 deg/s through the whole encounter: the manoeuvre under way counts, measured
   // from the alert-time heading, and the encounter says so.
