@@ -38,9 +38,9 @@ struct StepResult {
   std::string message;   // the reason, for no_safe_option and completed
 };
 
-/// deg/s: ownship is "turning" (for StepResult's steering rule) at this rate or more. Above the
-/// PID's wander on a steady course, well below a deliberate turn (the thesis vessels turn at
-/// 10-20 deg/s).
+/// deg/s: ownship is "turning" (for step()'s steering rule) at this rate or more. Above the
+/// PID's wander on a steady course, well below a deliberate turn (the suite's and the thesis's
+/// vessels turn at about 8-20 deg/s).
 inline constexpr double kTurningRate = 2;
 
 class AvdColregs {
