@@ -69,14 +69,6 @@ int count_thrash(const std::vector<Sample>& s) {
 }
 
 constexpr double kAlertRange = 60;  // the thesis's pwt_outer_dist: where avoidance may begin
-// The one case that does not meet kMaxOverhead, and why: after giving way to the starboard
-// crosser, the non-cooperative port crosser runs 30-35 m off ownship's port quarter on a
-// converging course for 40 s, and ownship holds its starboard heading until it has passed rather
-// than turn back across its bow (18 % overhead). Kept visible in the README's suite table.
-double overhead_limit(const std::string& name, bool targets_avoid) {
-  return name == "stbd+port" && !targets_avoid ? 0.20 : kMaxOverhead;
-}
-
 constexpr double kRiskCpa = 30;     // the thesis's max_util_cpa_dist: a closer CPA is a risk
 
 // The evaluator's settings for the suite: the thesis's AvdColregs ranges (alert at pwt_outer_dist,
@@ -105,6 +97,31 @@ colregs::Tracks eval_tracks(const std::vector<EncounterVessel>& vessels, const E
     }
   }
   return out;
+}
+
+// Whether the stand-on encounter e's first manoeuvre serves another encounter where the rules
+// ask ownship to act when it starts: one in which ownship gives way (from its alert to its CPA), or
+// one in which it stands on and the other vessel is within the in-extremis range (Rule 17(b)). One
+// manoeuvre for two obligations; the evaluator judges each encounter alone.
+bool serves_another(const colregs::EvalReport& rep, const colregs::Encounter& e, const colregs::EvalParams& p,
+                    const std::vector<EncounterVessel>& vessels, const EncounterResult& r) {
+  if (!e.manoeuvre) return false;
+  const double t = e.manoeuvre->t;
+  const auto range_at = [&](const std::string& contact) {
+    for (size_t i = 1; i < vessels.size(); ++i) {
+      if (vessels[i].name != contact) continue;
+      for (size_t k = 0; k < r.tracks[0].size() && k < r.tracks[i].size(); ++k) {
+        if (r.tracks[0][k].t >= t) return (r.tracks[0][k].pos - r.tracks[i][k].pos).norm();
+      }
+    }
+    return std::numeric_limits<double>::infinity();
+  };
+  for (const auto& o : rep.encounters) {
+    if (&o == &e || o.ownship != e.ownship || t < o.t_alert) continue;
+    if (o.role == colregs::Role::giveway && t <= o.t_cpa) return true;
+    if (o.role == colregs::Role::standon && t <= o.t_end && range_at(o.contact) <= p.in_extremis_range) return true;
+  }
+  return false;
 }
 
 CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<EncounterVessel>& vessels,
@@ -157,9 +174,11 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<Encou
   for (const auto& e : rep.encounters) {
     out.situations += (out.situations.empty() ? "" : ", ") + e.contact + " " + std::string(colregs::to_string(e.situation));
     if (e.starboard_first && !*e.starboard_first) why.push_back("first alteration to port for " + e.contact);
-    // With one target, a manoeuvre before the act range breaks Rule 17(a)(i). With several, an
-    // earlier manoeuvre may serve another target's obligation, which the evaluator cannot tell.
-    if (c.targets.size() == 1 && e.stand_on_kept && !*e.stand_on_kept) {
+    // A manoeuvre before the act range breaks Rule 17(a)(i). With several targets, one already
+    // under way at this target's alert (for another target's obligation) is not this encounter's:
+    // the evaluator judges from where ownship is steady again (manoeuvring_at_alert); and one that
+    // is another encounter's own first manoeuvre where the rules ask for it there is excused.
+    if (e.stand_on_kept && !*e.stand_on_kept && !serves_another(rep, e, suite_eval_params(), vessels, r)) {
       why.push_back("stand-on acted early for " + e.contact);
     }
     if (e.round_turn) why.push_back("round turn with " + e.contact);
@@ -175,7 +194,7 @@ CaseResult judge(const SuiteCase& c, bool targets_avoid, const std::vector<Encou
 
   if (out.min_cpa < kMinUtilCpa) why.push_back("CPA below min_util_cpa_dist");
   if (!out.goal) why.push_back("goal not reached");
-  if (out.goal && out.overhead >= overhead_limit(c.name, targets_avoid)) why.push_back("path overhead too large");
+  if (out.goal && out.overhead >= kMaxOverhead) why.push_back("path overhead too large");
   if (!out.overtook) why.push_back("overtaking not completed");
   if (out.thrash > 0) why.push_back("decision thrashing");
   out.pass = why.empty();
@@ -206,7 +225,7 @@ std::string row(const CaseResult& r) {
   os.precision(2);
   os << r.score << " | ";
   if (r.pass) {
-    os << (r.goal && r.overhead >= kMaxOverhead ? "pass (overhead limit 20 %, see overhead_limit)" : "pass");
+    os << "pass";
   } else {
     os << r.why;
   }

@@ -258,6 +258,20 @@ TEST(ColregsModeSticky, StandOnKeptWhenEntryFailsAndRecordsCourse) {
   EXPECT_DOUBLE_EQ(m.standon_speed(), 2.4);
 }
 
+TEST(ColregsModeSticky, StandOnKeepsTheSteeredCourseWhenGiven) {
+  // Entering stand-on while ownship swings from 37 to the course it was ordered (20 deg, 2.0 m/s):
+  // it keeps the ordered course, not the heading it was passing through.
+  ModeClassifier m(kDefaults);
+  m.update(place(315, 45, 95, 1.8, 2, 37), std::nullopt, Steering{20, 2.0});
+  ASSERT_EQ(m.mode(), Mode::standon);
+  EXPECT_DOUBLE_EQ(m.standon_heading(), 20);
+  EXPECT_DOUBLE_EQ(m.standon_speed(), 2.0);
+  // Once recorded, later steering does not move it.
+  m.update(place(315, 45, 92, 2.0, 2, 25), std::nullopt, Steering{350, 1.0});
+  EXPECT_DOUBLE_EQ(m.standon_heading(), 20);
+  EXPECT_DOUBLE_EQ(m.standon_speed(), 2.0);
+}
+
 TEST(ColregsModeSticky, StandOnReleasedWhenContactCrossesOurBow) {
   ModeClassifier m(kDefaults);
   m.update(place(315, 45, 80, 2, 2));
@@ -318,6 +332,20 @@ TEST(ColregsModeSticky, ReferenceCourseIsOwnshipsAtEngagement) {
   EXPECT_DOUBLE_EQ(m.ref_speed(), 2.5);
   m.update(place(20, 300, 80, 2, 2, 70));  // ownship has turned to 70: the reference stays 30
   EXPECT_DOUBLE_EQ(m.ref_heading(), 30);
+}
+
+TEST(ColregsModeSticky, TurnedIsUnwrappedFromTheReference) {
+  ModeClassifier m(kDefaults);
+  m.update(place(60, 300, 150, 2, 2, 30));  // out of range: no reference, nothing counted
+  EXPECT_DOUBLE_EQ(m.turned(), 0);
+  m.update(place(60, 300, 90, 2, 2, 30));  // engaged at 30
+  ASSERT_TRUE(m.has_ref());
+  EXPECT_DOUBLE_EQ(m.turned(), 0);
+  // Round to starboard in 80 deg steps: 110, 190, 270, 350, 70 (a full circle and 40 deg more).
+  for (const double h : {110.0, 190.0, 270.0, 350.0, 70.0}) m.update(place(60, 300, 90, 2, 2, h));
+  EXPECT_NEAR(m.turned(), 400, 1e-9);
+  m.update(place(60, 300, 90, 2, 2, 340));  // back 90 to port
+  EXPECT_NEAR(m.turned(), 310, 1e-9);
 }
 
 TEST(ColregsModeSticky, OvertakingKeptWhenOwnshipFallsBackAbaft) {

@@ -288,6 +288,61 @@ TEST(ColregsObjective, OvertakingRulesOutTheWrongSideAndFollowing) {
   EXPECT_GT(best.speed, 1);
 }
 
+TEST(ColregsObjective, TotalTurnBoundUnwindsInsteadOfGoingRound) {
+  // Heading 270 after a 180 deg turn to starboard: going on to 031 (+121 the short way) would make
+  // 301 in all; 200 (-70) unwinds to 110. Before any turn every course is within 180.
+  const ivp::Mask m = within_total_turn(kDomain, 270, 180, 180);
+  EXPECT_FALSE(m(31, 0));
+  EXPECT_FALSE(m(0, 3));
+  EXPECT_TRUE(m(270, 0));
+  EXPECT_TRUE(m(200, 5));
+  EXPECT_TRUE(m(95, 2));  // 175 to port the short way: nearly back to the reference
+  EXPECT_FALSE(m(90, 2));  // dead astern counts as +180 (angle180's (-180, 180]): 360 in all
+  EXPECT_TRUE(within_total_turn(kDomain, 90, 0, 180).all());
+  EXPECT_TRUE(within_total_turn(kDomain, 270, 180, 360).all());
+  // -90 turned (to port), bound 90: only courses that turn back to starboard, up to +180.
+  const ivp::Mask port = within_total_turn(kDomain, 270, -90, 90);
+  EXPECT_FALSE(port(269, 0));
+  EXPECT_TRUE(port(0, 0));
+  EXPECT_TRUE(port(90, 0));
+}
+
+TEST(ColregsObjective, TotalTurnBoundComesAfterTheMarginAndNotForStandOn) {
+  // Give way to a crosser from starboard: the margin, then the total turn (both ample, the margin
+  // dropped first), then the rule, then safety.
+  ModeClassifier modes(kDefaults);
+  modes.update(contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2}));
+  ASSERT_EQ(modes.mode(), Mode::giveway);
+  // Not yet turned: no course can take the total turn beyond 180, so no bound is handed over.
+  EXPECT_EQ(mode_objective(kDomain, kCourses, kDefaults, modes,
+                           contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2}))
+                .constraints.size(),
+            3u);
+  // Turned 10 deg to starboard: the bound rules courses out and comes with the others.
+  const ContactState s = contact_state(Track{{0, 0}, 10, 2}, Track{78 * geom::heading_vector(45), 270, 2});
+  modes.update(s);
+  ASSERT_EQ(modes.mode(), Mode::giveway);
+  ASSERT_NEAR(modes.turned(), 10, 1e-9);
+  const ModeObjective of = mode_objective(kDomain, kCourses, kDefaults, modes, s);
+  ASSERT_EQ(of.constraints.size(), 4u);
+  EXPECT_EQ(of.constraints[0].tier, ivp::Tier::ample);
+  EXPECT_NE(of.constraints[0].what.find("CPA"), std::string::npos) << of.constraints[0].what;
+  EXPECT_EQ(of.constraints[1].tier, ivp::Tier::ample);
+  EXPECT_NE(of.constraints[1].what.find("total turn"), std::string::npos) << of.constraints[1].what;
+  EXPECT_EQ(of.constraints[2].tier, ivp::Tier::rule);
+  EXPECT_EQ(of.constraints[3].tier, ivp::Tier::safety);
+  // Off at 360.
+  ColregsParams off = kDefaults;
+  off.max_alteration = 360;
+  EXPECT_EQ(mode_objective(kDomain, kCourses, off, modes, s).constraints.size(), 3u);
+  // Standing on: course and speed kept, no constraint at all.
+  ModeClassifier standon(kDefaults);
+  const ContactState p = contact_state(Track{{0, 0}, 0, 2}, Track{95 * geom::heading_vector(315), 90, 2});
+  standon.update(p);
+  ASSERT_EQ(standon.mode(), Mode::standon);
+  EXPECT_TRUE(mode_objective(kDomain, kCourses, kDefaults, standon, p).constraints.empty());
+}
+
 TEST(ColregsObjective, NoSafeOptionIsAnError) {
   // A contact 12 m ahead closing at 20 m/s: within 0.6 s it is on us, and at <= 5 m/s we cannot
   // open 10 m in time on any course.
@@ -366,6 +421,42 @@ TEST(ColregsAvdColregs, CompletesAndStaysComplete) {
   EXPECT_EQ(done.outcome, StepOutcome::completed);
   EXPECT_TRUE(avd.completed());
   EXPECT_EQ(avd.step(kDomain, Track{{0, 0}, 0, 2}, Track{{0, 20}, 180, 2}, 2).outcome, StepOutcome::completed);
+}
+
+// A contact on the port bow (crossing, ownship stand-on) when ownship is heading `h`: beyond
+// pwt_outer_dist (mode none) before step 4, at 95 m (stand-on) from step 4, when the heading
+// history spans the 4 s a turn rate needs.
+Track port_crosser_for(double h, int k) {
+  return Track{(k < 4 ? 105 : 95) * geom::heading_vector(h - 45), geom::angle360(h + 90), 2};
+}
+
+TEST(ColregsAvdColregs, StandOnMidTurnKeepsTheCourseBeingTurnedTo) {
+  // Ownship swinging to port at 5 deg/s towards a steered 20 deg: stand-on begins at heading 40,
+  // keeps 20 (where the turn goes), not 40.
+  AvdColregs avd(kDefaults);
+  StepResult r;
+  for (int k = 0; k <= 4; ++k) {
+    const double h = 60 - 5 * k;
+    r = avd.step(kDomain, Track{{0, 0}, h, 2}, port_crosser_for(h, k), k, Steering{20, 2});
+  }
+  ASSERT_EQ(r.mode, Mode::standon);
+  EXPECT_DOUBLE_EQ(avd.classifier().standon_heading(), 20);
+}
+
+TEST(ColregsAvdColregs, StandOnOnASteadyHeadingKeepsTheHeading) {
+  // On a steady 40 deg, a new decision (342 deg, e.g. the first iteration of some objective) is
+  // not a course ownship is on: stand-on keeps 40. Turning away from the decision: the same.
+  for (const double rate : {0.0, 5.0}) {
+    AvdColregs avd(kDefaults);
+    StepResult r;
+    for (int k = 0; k <= 4; ++k) {
+      const double h = 20 + rate * k;
+      r = avd.step(kDomain, Track{{0, 0}, h, 2}, port_crosser_for(h, k), k, Steering{342, 2.2});
+    }
+    ASSERT_EQ(r.mode, Mode::standon) << rate;
+    EXPECT_DOUBLE_EQ(avd.classifier().standon_heading(), 20 + 4 * rate) << rate;
+    EXPECT_DOUBLE_EQ(avd.classifier().standon_speed(), 2) << rate;
+  }
 }
 
 TEST(ColregsAvdColregs, ZeroPwtContributesNothing) {
