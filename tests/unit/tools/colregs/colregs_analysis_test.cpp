@@ -169,9 +169,15 @@ TEST(ColregsAnalysis, RunDirWithTheMissionsParameters) {
   EXPECT_EQ(fields[24], "");  // delay
 }
 
+Thresholds alert_range(double m) {
+  Thresholds t;
+  t.alert_range = m;
+  return t;
+}
+
 TEST(ColregsAnalysis, AlertRangeOptionAndOwnshipFilter) {
   const auto run = crossing_run("options");
-  const Analysis a = analyse({run.string()}, {"a", {.alert_range = 60.0}});
+  const Analysis a = analyse({run.string()}, {"a", alert_range(60.0)});
   ASSERT_EQ(a.totals.encounters, 1);
   EXPECT_DOUBLE_EQ(of(a, "a").t_alert, 29);  // sqrt(2) (100 - 2t) <= 60
   EXPECT_NE(a.runs[0].ownships[0].from.find("--alert-range"), std::string::npos);
@@ -192,7 +198,7 @@ TEST(ColregsAnalysis, MissionValuesThatMakeNoValidParametersWarn) {
   EXPECT_EQ(op.from, "defaults");
   EXPECT_DOUBLE_EQ(op.params.safe_cpa, 30);
   // Without a mission: the defaults; --alert-range still applies.
-  const auto plain = ownship_params(nullptr, "a", {.alert_range = 45.0}, warnings);
+  const auto plain = ownship_params(nullptr, "a", alert_range(45.0), warnings);
   EXPECT_DOUBLE_EQ(plain.params.alert_range, 45);
   EXPECT_EQ(plain.from, "defaults, --alert-range");
 }
