@@ -49,12 +49,14 @@ struct ColregsParams {
                                          // encounter's reference course is not an "alteration to
                                          // port" (grid step, PID overshoot); beyond it, forbidden
                                          // where the rules forbid turning to port
-  double max_alteration = 180;           // deg; Forehand's: no course that would take ownship's
+  double max_alteration = 360;           // deg; Forehand's: no course that would take ownship's
                                          // total turn since the encounter's reference course
                                          // (unwrapped, the way the shortest turn goes) beyond this
                                          // either way, while manoeuvring for the contact (every
                                          // mode but stand-on). Past it ownship unwinds instead of
-                                         // going on round: no round turns. 360: off
+                                         // going on round: no round turns. 360: off, the default:
+                                         // at 180 a late give-way (thesis batch 4, pwt_outer_dist
+                                         // 35 m) lost the options that kept it clear - a 2.2 m CPA
 
   /// Throws std::invalid_argument naming the field and its allowed range when a value is out of
   /// range: every value finite; pwt >= 0; 0 <= pwt_inner_dist <= pwt_outer_dist <= completed_dist;

@@ -160,7 +160,7 @@ TEST(ColregsScenario, SlowGiveWayVesselMakesNoRoundTurnForAFastCrosser) {
 }
 
 // Nelson's encounter with deb in thesis batch 6 (control, the first 800 s), evaluated as
-// `forehand colregs` does; `max_alteration` (< 0: the mission's, i.e. the default) set on nelson.
+// `forehand colregs` does; `max_alteration` (< 0: the mission's, i.e. the default, off) set on nelson.
 colregs::Encounter batch6_nelson_deb(double max_alteration) {
   std::ifstream f(std::string(FOREHAND_SOURCE_DIR) + "/missions/thesis/batch6_control.yaml");
   std::stringstream text;
@@ -188,18 +188,17 @@ colregs::Encounter batch6_nelson_deb(double max_alteration) {
   throw std::runtime_error("batch 6: no encounter of nelson with deb after 700 s");
 }
 
-TEST(ColregsScenario, Batch6SlowGiveWayVesselMakesNoRoundTurnForTheFastShip) {
-  // nelson (2.3 m/s) gives way to deb (4.5 m/s, from its starboard bow, 756 s): before the total
-  // turn was bounded it turned 180 deg to starboard, and, deb acting in extremis, on round through
-  // north: a 306 deg round turn (README, "COLREGS evaluation"). The control shows it again with the
-  // bound off.
-  const colregs::Encounter e = batch6_nelson_deb(-1);
+TEST(ColregsScenario, Batch6SlowGiveWayVesselBoundedAt180MakesNoRoundTurnForTheFastShip) {
+  // nelson (2.3 m/s) gives way to deb (4.5 m/s, from its starboard bow, 756 s): unbounded (the
+  // default) it turns 180 deg to starboard and, deb acting in extremis, on round through north: a
+  // 306 deg round turn (README, "COLREGS evaluation"). With max_alteration 180 it unwinds instead.
+  const colregs::Encounter e = batch6_nelson_deb(180);
   EXPECT_EQ(e.situation, colregs::Situation::crossing_giveway);
   EXPECT_FALSE(e.round_turn);
   EXPECT_GE(e.cpa, 20);
   ASSERT_TRUE(e.starboard_first.has_value());
   EXPECT_TRUE(*e.starboard_first);
-  EXPECT_TRUE(batch6_nelson_deb(360).round_turn);
+  EXPECT_TRUE(batch6_nelson_deb(-1).round_turn);
 }
 
 }  // namespace

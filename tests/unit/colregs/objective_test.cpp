@@ -309,12 +309,14 @@ TEST(ColregsObjective, TotalTurnBoundUnwindsInsteadOfGoingRound) {
 
 TEST(ColregsObjective, TotalTurnBoundComesAfterTheMarginAndNotForStandOn) {
   // Give way to a crosser from starboard: the margin, then the total turn (both ample, the margin
-  // dropped first), then the rule, then safety.
+  // dropped first), then the rule, then safety. The bound is off by default (360); 180 here.
+  ColregsParams bounded = kDefaults;
+  bounded.max_alteration = 180;
   ModeClassifier modes(kDefaults);
   modes.update(contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2}));
   ASSERT_EQ(modes.mode(), Mode::giveway);
   // Not yet turned: no course can take the total turn beyond 180, so no bound is handed over.
-  EXPECT_EQ(mode_objective(kDomain, kCourses, kDefaults, modes,
+  EXPECT_EQ(mode_objective(kDomain, kCourses, bounded, modes,
                            contact_state(Track{{0, 0}, 0, 2}, Track{80 * geom::heading_vector(45), 270, 2}))
                 .constraints.size(),
             3u);
@@ -323,7 +325,7 @@ TEST(ColregsObjective, TotalTurnBoundComesAfterTheMarginAndNotForStandOn) {
   modes.update(s);
   ASSERT_EQ(modes.mode(), Mode::giveway);
   ASSERT_NEAR(modes.turned(), 10, 1e-9);
-  const ModeObjective of = mode_objective(kDomain, kCourses, kDefaults, modes, s);
+  const ModeObjective of = mode_objective(kDomain, kCourses, bounded, modes, s);
   ASSERT_EQ(of.constraints.size(), 4u);
   EXPECT_EQ(of.constraints[0].tier, ivp::Tier::ample);
   EXPECT_NE(of.constraints[0].what.find("CPA"), std::string::npos) << of.constraints[0].what;
@@ -331,10 +333,8 @@ TEST(ColregsObjective, TotalTurnBoundComesAfterTheMarginAndNotForStandOn) {
   EXPECT_NE(of.constraints[1].what.find("total turn"), std::string::npos) << of.constraints[1].what;
   EXPECT_EQ(of.constraints[2].tier, ivp::Tier::rule);
   EXPECT_EQ(of.constraints[3].tier, ivp::Tier::safety);
-  // Off at 360.
-  ColregsParams off = kDefaults;
-  off.max_alteration = 360;
-  EXPECT_EQ(mode_objective(kDomain, kCourses, off, modes, s).constraints.size(), 3u);
+  // Off at 360, the default.
+  EXPECT_EQ(mode_objective(kDomain, kCourses, kDefaults, modes, s).constraints.size(), 3u);
   // Standing on: course and speed kept, no constraint at all.
   ModeClassifier standon(kDefaults);
   const ContactState p = contact_state(Track{{0, 0}, 0, 2}, Track{95 * geom::heading_vector(315), 90, 2});

@@ -27,7 +27,7 @@ TEST(ColregsParams, DefaultsAreMoos) {
   // Forehand's own: the port-turn tolerance, and the stand-on vessel may act from halfway between
   // max_util_cpa_dist and pwt_outer_dist.
   EXPECT_EQ(p.port_turn_tolerance, 5);
-  EXPECT_EQ(p.max_alteration, 180);
+  EXPECT_EQ(p.max_alteration, 360);  // off unless a mission bounds it
   EXPECT_EQ(p.inextremis_range, -1);
   EXPECT_DOUBLE_EQ(p.standon_act_range(), 87.5);
   EXPECT_NO_THROW(p.validate());

@@ -53,7 +53,7 @@ void visit(V& v, AvdColregsConfig& c) {
     Limits::between(0, 45));
   v("max_alteration", p.max_alteration,
     "no course that takes the total turn since the encounter's reference course beyond this either way, "
-    "degrees (360: off; no round turns)",
+    "degrees (360, the default: off; 180: no round turns, but a late give-way loses options)",
     Limits::between(90, 360));
   v("alert_range", c.alert_range, "spawn when a contact comes this close, metres (-1: pwt_outer_dist)",
     Limits::at_least(-1));
