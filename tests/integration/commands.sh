@@ -8,8 +8,10 @@ set +e; "$BIN/forehand" deploy --vessel henry "$M" --timeout 1 > "$WORK/none.txt
 [ "$rc" = 1 ] || fail "deploy with nothing launched: exit $rc, want 1"
 "$BIN/forehand" launch "$M" --warp 10 --duration 300 --out "$WORK/run" -q > /dev/null &
 launcher=$!
-# launch.json is written once every process is started (after the launch's isolation check).
-wait_until 30 "launch.json written" test -s "$WORK/run/launch.json"
+# Deploy once henry's helm is up and parked (its node report says PARK), so the mode timeline
+# starts where a user sees it start.
+parked() { "$BIN/forehand" status "$M" --listen 0.5 > "$WORK/status.txt" 2>&1 || true; grep -qE "^henry +PARK" "$WORK/status.txt"; }
+wait_until 60 "henry up and parked" parked
 "$BIN/forehand" deploy --vessel henry "$M" > "$WORK/deploy.txt" || fail "deploy: $(cat "$WORK/deploy.txt")"
 grep -q "henry: acknowledged DEPLOY, mode ACTIVE:SURVEYING" "$WORK/deploy.txt" || fail "no ack: $(cat "$WORK/deploy.txt")"
 set +e; "$BIN/forehand" deploy --vessel nobody "$M" 2> /dev/null; rc=$?; set -e

@@ -86,7 +86,10 @@ std::string bus_problem(const LaunchPlan& plan, const HeardBus& b) {
 std::vector<std::string> isolation_problems(const LaunchPlan& plan, const std::vector<HeardBus>& buses,
                                             const HeardPartition& partition) {
   std::vector<std::string> out;
-  for (const auto& b : buses) {
+  for (HeardBus b : buses) {
+    // LCM's udpm provider sends one of these whenever any process opens the bus (its multicast
+    // self-test): `forehand status` or `deploy` of a running mission, or another launch checking.
+    b.channels.erase("LCM_SELF_TEST");
     if (!b.channels.empty()) out.push_back(bus_problem(plan, b));
   }
 

@@ -30,6 +30,12 @@ bool mentions(const std::vector<std::string>& lines, const std::string& part) {
 
 TEST(Isolation, NothingHeardMayStart) { EXPECT_TRUE(isolation_problems(plan(), {quiet_bus("alder")}, partition()).empty()); }
 
+TEST(Isolation, LcmsSelfTestOfAnotherProcessOpeningTheBusIsNoReason) {
+  // `forehand status` polling the bus, or a second launch's own check, opens it: LCM self-tests.
+  EXPECT_TRUE(isolation_problems(plan(), {bus_with("alder", {}, {{"LCM_SELF_TEST", 4}})}, partition()).empty());
+  EXPECT_FALSE(isolation_problems(plan(), {bus_with("alder", {}, {{"LCM_SELF_TEST", 4}, {"NAV", 1}})}, partition()).empty());
+}
+
 TEST(Isolation, AnotherMissionIdOnABusIsRefusedNamingBusAndMission) {
   const auto p = isolation_problems(plan(), {bus_with("alder", {{"alder", "sim", "other", "d9", "h:7"}})}, partition());
   ASSERT_EQ(p.size(), 1u);
