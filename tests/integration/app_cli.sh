@@ -3,17 +3,24 @@
 source "$(dirname "$0")/lib.sh"
 for app in sim pid helm; do
   exe="$BIN/forehand-$app"
-  "$exe" --help | grep -q "Exit codes" || fail "forehand-$app --help"
+  "$exe" --help | grep "Exit codes" > /dev/null || fail "forehand-$app --help"
   "$exe" --example > "$WORK/$app.yaml" || fail "forehand-$app --example exit code"
   grep -q "vessels:" "$WORK/$app.yaml" || fail "forehand-$app --example has no vessel block"
   "$exe" --interface | grep -q "PUBLISHES" || fail "forehand-$app --interface"
   set +e; "$exe" --bogus >/dev/null 2>&1; rc=$?; set -e
   [ "$rc" = 2 ] || fail "forehand-$app --bogus should exit 2, got $rc"
 done
-"$BIN/forehand" --help | grep -q "Examples" || fail "forehand --help"
-for sub in run launch deploy return station allstop; do
-  "$BIN/forehand" "$sub" --help | grep -q "Example" || fail "forehand $sub --help has no example"
+"$BIN/forehand" --help | grep "Examples" > /dev/null || fail "forehand --help"
+for sub in run launch deploy return station allstop status stop encounters colregs replay batch "log info" "log csv" \
+           "log clip" "log grep"; do
+  # shellcheck disable=SC2086  # "log info" is a subcommand and its own subcommand
+  "$BIN/forehand" $sub --help | grep "Example" > /dev/null || fail "forehand $sub --help has no example"
 done
+# A log tool on something that is no LCM log: exit 1 naming the file.
+echo "not a log" > "$WORK/text.lcmlog"
+set +e; "$BIN/forehand" log info "$WORK/text.lcmlog" > /dev/null 2> "$WORK/err"; rc=$?; set -e
+[ "$rc" = 1 ] || fail "forehand log info on a text file: exit $rc, want 1"
+grep -q "text.lcmlog: not an LCM log" "$WORK/err" || fail "forehand log info on a text file: $(cat "$WORK/err")"
 set +e; "$BIN/forehand" 2>/dev/null; rc=$?; set -e
 [ "$rc" = 2 ] || fail "forehand with no subcommand should exit 2, got $rc"
 echo "app_cli: ok"

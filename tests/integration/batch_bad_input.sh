@@ -27,5 +27,5 @@ rc=0
 rc=0
 "$BIN/forehand" batch "$SRC/missions/experiments/batch6.yaml" --jobs 0 > /dev/null 2>&1 || rc=$?
 [ "$rc" = 2 ] || fail "--jobs 0: exit $rc"
-"$BIN/forehand" batch --help | grep -q "Example" || fail "batch --help has no example"
+"$BIN/forehand" batch --help | grep "Example" > /dev/null || fail "batch --help has no example"
 echo "batch_bad_input: ok"

@@ -94,5 +94,5 @@ col "$WORK/cut"
 grep -qE "alder.lcmlog: .* at byte [0-9]+ \(event [0-9]+; last good event at log time [0-9.]+ s\)" "$WORK/err" \
   || fail "truncation warning: $(cat "$WORK/err")"
 
-"$FH" colregs --help | grep -qF "forehand colregs runs/crossing" || fail "--help has no example"
+"$FH" colregs --help | grep -F "forehand colregs runs/crossing" > /dev/null || fail "--help has no example"
 echo "colregs: ok ($n encounters)"

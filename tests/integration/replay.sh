@@ -95,5 +95,5 @@ set -e
 [ "$(wc -l < "$WORK/notrun.err")" = 1 ] && grep -q "not a run directory" "$WORK/notrun.err" ||
   fail "not a run directory: $(cat "$WORK/notrun.err")"
 [ ! -e "$WORK/x.html" ] || fail "wrote a page for a directory that is not a run"
-"$BIN/forehand" replay --help | grep -q "Example:" || fail "replay --help has no example"
+"$BIN/forehand" replay --help | grep "Example:" > /dev/null || fail "replay --help has no example"
 echo "replay: ok ($(stat -c %s "$WORK/replay.html") bytes, $(grep -c . "$WORK/expect.txt") colours found in the screenshot)"
