@@ -8,7 +8,8 @@ in_own_netns "$@"
 M="$SRC/missions/fleet/five.yaml"
 "$BIN/forehand" launch "$M" --warp 10 --duration 600 --out "$WORK/run" -q > "$WORK/launch.txt" 2>&1 &
 launcher=$!
-wait_until 30 "launch.json written" test -s "$WORK/run/launch.json"
+# Deploy at once, as the demo and missions/fleet/launch.sh do: the deploy's COMMANDs reach the
+# shoreside bus while the launch is still checking it for other missions, and must not stop it.
 "$BIN/forehand" deploy --vessel all "$M" --timeout 10 > "$WORK/deploy.txt" || fail "deploy: $(cat "$WORK/deploy.txt")"
 grep -q "5/5 acknowledged" "$WORK/deploy.txt" || fail "deploy: $(cat "$WORK/deploy.txt")"
 sleep 22

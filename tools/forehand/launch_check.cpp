@@ -1,6 +1,7 @@
 #include "tools/forehand/launch_check.hpp"
 
 #include <fhmsg/appcast_t.hpp>
+#include <fhmsg/command_t.hpp>
 #include <lcm/lcm-cpp.hpp>
 #include <poll.h>
 
@@ -32,6 +33,9 @@ struct BusEar {
     ++heard.channels[channel];
     tools::HeardApp a;
     if (channel == "APPCAST" && decode_app(rbuf->data, static_cast<int>(rbuf->data_size), a)) heard.apps.insert(a);
+    fhmsg::command_t c;
+    const int size = static_cast<int>(rbuf->data_size);
+    if (channel == "COMMAND" && c.decode(rbuf->data, 0, size) == size) ++heard.command_ids[c.mission_id];
   }
 };
 
@@ -45,7 +49,7 @@ std::vector<std::string> check_isolation(const mission::Mission& m, const std::v
   buses.reserve(starts.size());
   for (const auto& g : starts) {
     const mission::VesselSpec* v = m.find(g);
-    buses.push_back({g, mission::udpm_url(m, v ? v->port : m.shoreside_port), {}, {}});
+    buses.push_back({g, mission::udpm_url(m, v ? v->port : m.shoreside_port), {}, {}, {}});
   }
   std::vector<std::unique_ptr<lcm::LCM>> lcms;
   std::vector<std::unique_ptr<BusEar>> ears;

@@ -90,6 +90,13 @@ std::vector<std::string> isolation_problems(const LaunchPlan& plan, const std::v
     // LCM's udpm provider sends one of these whenever any process opens the bus (its multicast
     // self-test): `forehand status` or `deploy` of a running mission, or another launch checking.
     b.channels.erase("LCM_SELF_TEST");
+    // `forehand deploy` of this very mission, run at once after `forehand launch` (the MOOS habit
+    // and the demo's): its COMMANDs, resent until acknowledged, are for the launch being checked.
+    const auto commands = b.channels.find("COMMAND");
+    if (commands != b.channels.end() && b.command_ids.size() == 1 && b.command_ids.count(plan.mission_id) &&
+        b.command_ids.at(plan.mission_id) == commands->second) {
+      b.channels.erase(commands);
+    }
     if (!b.channels.empty()) out.push_back(bus_problem(plan, b));
   }
 

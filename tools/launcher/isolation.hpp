@@ -29,6 +29,7 @@ struct HeardBus {
   std::string url;                          // udpm://...
   std::map<std::string, int64_t> channels;  // messages heard per channel
   std::set<HeardApp> apps;                  // from the APPCASTs among them
+  std::map<std::string, int64_t> command_ids;  // COMMANDs heard, by the mission id they name
 };
 
 /// What the mission's DDS partition carried while the launch listened.

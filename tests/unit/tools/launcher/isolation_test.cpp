@@ -15,7 +15,7 @@ LaunchPlan plan(std::vector<std::string> starts = {"shoreside", "alder", "birch"
 
 HeardBus bus_with(const std::string& community, std::set<HeardApp> apps,
                   std::map<std::string, int64_t> channels = {{"APPCAST", 3}, {"NAV", 40}}) {
-  return {community, "udpm://239.255.76.67:7721?ttl=0", std::move(channels), std::move(apps)};
+  return {community, "udpm://239.255.76.67:7721?ttl=0", std::move(channels), std::move(apps), {}};
 }
 
 HeardBus quiet_bus(const std::string& community) { return bus_with(community, {}, {}); }
@@ -29,6 +29,17 @@ bool mentions(const std::vector<std::string>& lines, const std::string& part) {
 }
 
 TEST(Isolation, NothingHeardMayStart) { EXPECT_TRUE(isolation_problems(plan(), {quiet_bus("alder")}, partition()).empty()); }
+
+TEST(Isolation, ADeployOfThisMissionSentWhileItStartsIsNoReason) {
+  // `forehand launch M & forehand deploy M`: the deploy resends COMMANDs naming this mission.
+  HeardBus b = bus_with("shoreside", {}, {{"COMMAND", 15}, {"LCM_SELF_TEST", 1}});
+  b.command_ids = {{"two", 15}};
+  EXPECT_TRUE(isolation_problems(plan(), {b}, partition()).empty());
+  b.command_ids = {{"other", 15}};  // another mission's CLI on these ports
+  EXPECT_FALSE(isolation_problems(plan(), {b}, partition()).empty());
+  b.command_ids = {{"two", 10}};    // five COMMANDs that did not decode: not ours for sure
+  EXPECT_FALSE(isolation_problems(plan(), {b}, partition()).empty());
+}
 
 TEST(Isolation, LcmsSelfTestOfAnotherProcessOpeningTheBusIsNoReason) {
   // `forehand status` polling the bus, or a second launch's own check, opens it: LCM self-tests.
