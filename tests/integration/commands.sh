@@ -19,6 +19,9 @@ set +e; "$BIN/forehand" deploy --vessel nobody "$M" 2> /dev/null; rc=$?; set -e
 sleep 6
 "$BIN/forehand" return --vessel all "$M" > "$WORK/return.txt" || fail "return: $(cat "$WORK/return.txt")"
 grep -q "1/1 acknowledged" "$WORK/return.txt" || fail "return not acknowledged"
+# The acknowledgement comes at once; the new mode with the helm's next state: stop after that.
+returning() { "$BIN/forehand" status "$M" --listen 0.5 > "$WORK/status.txt" 2>&1 || true; grep -qE "^henry +ACTIVE:RETURNING" "$WORK/status.txt"; }
+wait_until 30 "henry returning" returning
 kill -TERM "$launcher"; wait "$launcher" || true
 S="$WORK/run/summary.json"
 [ -f "$S" ] || fail "no summary after SIGTERM"
