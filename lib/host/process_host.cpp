@@ -81,6 +81,7 @@ int run_process(app::App& a, const ProcessOptions& opt) {
   Sender sender = opt.sender;
   if (sender.source.empty()) sender.source = this_process_source();
   if (!opt.run_dir.empty()) {
+    // The run directory's layout (tools/rundir's RunDir::log_of); lib/ does not depend on tools/.
     const std::string log_path = opt.run_dir + "/logs/" + opt.community + ".lcmlog";
     const ResumeResult r = resume_from_run_log(a, log_path);
     if (r.resumed || r.undecodable) {

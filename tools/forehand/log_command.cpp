@@ -1,7 +1,6 @@
 // forehand log info|csv|clip|grep: MOOS's alogscan, alog2csv, alogclip and aloggrep for the LCM
 // logs of any run and any channel (tools/log).
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
