@@ -9,3 +9,7 @@ target_link_libraries(bench_density PRIVATE forehand_apps benchmark::benchmark)
 
 add_executable(bench_helm helm_bench.cpp)
 target_link_libraries(bench_helm PRIVATE forehand_apps benchmark::benchmark)
+
+# Not a Google Benchmark: the shoreside bus traffic of an N-vessel fleet, for scripts/bench_viewer.sh.
+add_executable(bench_viewer_load viewer_load.cpp)
+target_link_libraries(bench_viewer_load PRIVATE forehand_runtime lcm::lcm)

@@ -4,6 +4,7 @@
 #include "shoreside/bridge/shore_bridge_app.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
 #include "shoreside/comms/comms_app.hpp"
+#include "shoreside/viewer/viewer_app.hpp"
 
 namespace forehand::shoreside {
 
@@ -16,14 +17,22 @@ void validate_shoreside(const mission::Mission& m) {
   const YAML::Node shore = m.root["shoreside"];
   if (shore && !shore.IsNull()) {
     mission::YamlReader r(shore, m.file, "shoreside");
-    if (!shore.IsMap()) r.fail(shore, "", "expected a mapping", "bridge, comms, collisions");
+    if (!shore.IsMap()) r.fail(shore, "", "expected a mapping", "bridge, comms, collisions, viewer");
     r.child("bridge");
     r.child("comms");
     r.child("collisions");
+    r.child("viewer");
     r.finish();
   }
   const mission::VesselSpec spec = mission::shoreside_spec(m);
   for (const auto* info : shoreside_apps()) info->make(m, spec);
+  viewer_settings(m);
+}
+
+std::vector<const app::AppInfo*> launched_shoreside_apps(const mission::Mission& m) {
+  std::vector<const app::AppInfo*> apps = shoreside_apps();
+  if (viewer_settings(m).present) apps.push_back(&ViewerApp::info());
+  return apps;
 }
 
 }  // namespace forehand::shoreside

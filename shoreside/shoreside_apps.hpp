@@ -9,6 +9,11 @@ namespace forehand::shoreside {
 /// The apps of the shoreside process group, in the in-process host's iteration order.
 const std::vector<const app::AppInfo*>& shoreside_apps();
 
+/// The shoreside apps `forehand launch` starts for `m`: shoreside_apps(), and the viewer when
+/// the mission has a shoreside.viewer block (a page to watch is a launch's business; batches and
+/// the in-process host run without it).
+std::vector<const app::AppInfo*> launched_shoreside_apps(const mission::Mission& m);
+
 /// Reads the mission's shoreside: block (unknown keys are errors) and builds every shoreside app once.
 void validate_shoreside(const mission::Mission& m);
 

@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE UNIT_TESTS CONFIGURE_DEPENDS unit/*_test.cpp scenarios/*_test.cpp scenarios/support/*.cpp)
 add_executable(unit_tests ${UNIT_TESTS})
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unit_tests PRIVATE forehand_tools forehand_apps forehand_runtime forehand_core GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE forehand_tools forehand_apps forehand_runtime forehand_core forehand_web_server GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   FOREHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOREHAND_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

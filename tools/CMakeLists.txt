@@ -2,15 +2,6 @@
 # evaluation, the launcher, batch experiments and the replay, shared by the CLI and tests.
 file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp encounters/*.cpp colregs/*.cpp
   replay/*.cpp batch/*.cpp status/*.cpp log/*.cpp)
-# The replay page template becomes a C++ string at build time (replay/embed_page.cmake).
-set(REPLAY_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/replay_page.cpp)
-add_custom_command(
-  OUTPUT ${REPLAY_PAGE_CPP}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_page.html -DOUT=${REPLAY_PAGE_CPP}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/embed_page.cmake
-  DEPENDS replay/replay_page.html replay/embed_page.cmake
-  COMMENT "embedding the replay page")
-set_source_files_properties(${REPLAY_PAGE_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 # The message definitions become C++ strings too, for the log tools' decoder (log/embed_schemas.cmake).
 file(GLOB LCM_SCHEMA_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm)
 set(LCM_SCHEMA_CPP ${CMAKE_CURRENT_BINARY_DIR}/lcm_schema_texts.cpp)
@@ -21,8 +12,8 @@ add_custom_command(
   COMMENT "embedding the message definitions"
   VERBATIM)
 set_source_files_properties(${LCM_SCHEMA_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
-add_library(forehand_tools STATIC ${TOOL_SOURCES} ${REPLAY_PAGE_CPP} ${LCM_SCHEMA_CPP})
+add_library(forehand_tools STATIC ${TOOL_SOURCES} ${LCM_SCHEMA_CPP})
 target_include_directories(forehand_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forehand_tools PUBLIC forehand_apps forehand_shoreside)
+target_link_libraries(forehand_tools PUBLIC forehand_apps forehand_shoreside forehand_fleet_page)
 
 add_subdirectory(forehand)

@@ -28,6 +28,13 @@ void print_interface(const app::AppInfo& info, std::ostream& os) {
 }
 
 int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory& make_link) {
+  AppHooks hooks;
+  hooks.make_link = make_link;
+  return app_main(info, argc, argv, hooks);
+}
+
+int app_main(const app::AppInfo& info, int argc, char** argv, const AppHooks& hooks) {
+  const LinkFactory& make_link = hooks.make_link;
   tune_allocator();
   const std::string exe = "forehand-" + info.kind;
   CLI::App cli(exe + " - " + info.synopsis + " (mirrors " + info.moos_name + ")", exe);
@@ -47,6 +54,7 @@ int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory&
   cli.add_option("--run-dir", run_dir, "the launch's run directory: an app restarted by hand picks up its state from the run's logs there (the collision detector its totals)");
   cli.add_flag("--example", example, "print a valid configuration block and exit");
   cli.add_flag("--interface", interface, "print the channels in and out with sample values and exit");
+  if (hooks.add_options) hooks.add_options(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -98,6 +106,17 @@ int app_main(const app::AppInfo& info, int argc, char** argv, const LinkFactory&
     opt.sender.mission_id = m.id;
     opt.sender.mission_digest = mission::mission_digest(m);
     opt.run_dir = run_dir;
+    std::shared_ptr<void> provided;
+    if (hooks.prepare) {
+      try {
+        provided = hooks.prepare(*a, m, opt);
+      } catch (const mission::ConfigError&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        std::cerr << exe << ": " << e.what() << "\n";
+        return kExitBus;
+      }
+    }
     return run_process(*a, opt);
   } catch (const mission::ConfigError& e) {
     std::cerr << exe << ": " << e.what() << "\n";

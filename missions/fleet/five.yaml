@@ -12,6 +12,7 @@ shoreside_port: 7700
 shoreside:
   comms: {comms_range: 500, critical_range: 30, stale_time: 5}
   collisions: {encounter_range: 70, near_miss_range: 15, collision_range: 5, ignore_groups: contacts}
+  viewer: {}   # forehand-viewer: the launch prints its address (127.0.0.1:8480 or the next free port)
 vessels:
   - name: nelson
     type: ship

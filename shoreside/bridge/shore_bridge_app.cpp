@@ -49,7 +49,7 @@ void ShoreBridgeApp::iterate(double) {
     announced_ = true;
   }
   for (const auto& e : link_->receive()) {
-    if (e.channel != "NODE_REPORT" && e.channel != "COMMAND_ACK" && e.channel != "APPCAST") continue;
+    if (e.channel != "NODE_REPORT" && e.channel != "COMMAND_ACK" && e.channel != "APPCAST" && e.channel != "VISUAL") continue;
     bus().publish_raw(e.channel, e.payload);
     ++from_vessel_[e.origin];
   }
@@ -71,7 +71,8 @@ const app::AppInfo& ShoreBridgeApp::info() {
        {"NODE_REPORT_RELAY", "fhmsg.relayed_report_t", "comms' relay decisions, sent to one vessel each", "to=abe report.name=ben"}},
       {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20"},
        {"COMMAND_ACK", "fhmsg.command_ack_t", "vessels' acknowledgements", "vessel=abe verb=DEPLOY accepted=true"},
-       {"APPCAST", "fhmsg.appcast_t", "every vessel app's status", "app=helm node=abe"}},
+       {"APPCAST", "fhmsg.appcast_t", "every vessel app's status", "app=helm node=abe"},
+       {"VISUAL", "fhmsg.visual_t", "every vessel helm's shapes (for the viewer)", "vessel=nelson label=lane kind=polygon"}},
       [](std::ostream& os) {
         os << "shoreside:\n  bridge:\n";
         mission::print_example(os, 4, ShoreBridgeConfig{});

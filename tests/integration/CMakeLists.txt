@@ -15,6 +15,11 @@ add_test(NAME integration.replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay
 set_tests_properties(integration.replay PROPERTIES
   ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
   TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The live viewer in headless Chromium against a launched fleet (its own network namespace).
+add_test(NAME integration.viewer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer.sh)
+set_tests_properties(integration.viewer PROPERTIES
+  ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
 # A test-only tool that floods every bus of a mission with random bytes.
 add_executable(forehand-garble garble.cpp)

@@ -3,7 +3,8 @@ set -euo pipefail
 BIN="${FOREHAND_BIN:?}"
 SRC="${FOREHAND_SRC:?}"
 WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
+# FOREHAND_KEEP_WORK=1 keeps the scratch directory (logs, screenshots) for a look after a failure.
+if [ "${FOREHAND_KEEP_WORK:-}" = 1 ]; then trap 'echo "work directory kept: $WORK" >&2' EXIT; else trap 'rm -rf "$WORK"' EXIT; fi
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # Re-runs the calling script inside its own network namespace with multicast routed over lo,

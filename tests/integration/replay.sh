@@ -26,7 +26,7 @@ fi
 python3 - "$WORK/replay.html" > "$WORK/expect.txt" <<'EOF'
 import json, re, sys
 page = open(sys.argv[1]).read()
-data = json.loads(re.search(r'<script id="replay-data" type="application/json">(.*?)</script>', page, re.S).group(1))
+data = json.loads(re.search(r'<script id="fleet-data" type="application/json">(.*?)</script>', page, re.S).group(1))
 for v in data["vessels"]:
     assert v["samples_read"] > 5000 and len(v["t"]) >= 2, f'{v["name"]}: {v["samples_read"]} poses read, {len(v["t"])} kept'
     print("track", v["name"], v["colour"])
@@ -69,7 +69,7 @@ unshare -rn bash -c 'ip link set lo up && ip route add 224.0.0.0/4 dev lo &&
 python3 - "$WORK/launched.html" <<'EOF' || fail "launched run: no usable henry track"
 import json, re, sys
 page = open(sys.argv[1]).read()
-data = json.loads(re.search(r'<script id="replay-data" type="application/json">(.*?)</script>', page, re.S).group(1))
+data = json.loads(re.search(r'<script id="fleet-data" type="application/json">(.*?)</script>', page, re.S).group(1))
 assert data["host"] == "process", data["host"]
 henry = data["vessels"][0]
 assert henry["name"] == "henry" and henry["source"] == "NAV" and henry["samples_read"] > 500, (henry["name"], henry["samples_read"])

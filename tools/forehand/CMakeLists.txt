@@ -3,3 +3,4 @@ add_executable(forehand ${CLI_SOURCES})
 target_link_libraries(forehand PRIVATE forehand_tools)
 # The launch's isolation check listens on the mission's DDS partition (launch_check.cpp).
 target_link_libraries(forehand PRIVATE forehand_dds)
+target_link_libraries(forehand PRIVATE forehand_web_server)  # forehand view RUN_DIR serves the replay page

@@ -12,6 +12,7 @@ void add_status(CLI::App& app, int& exit_code);
 void add_encounters(CLI::App& app, int& exit_code);
 void add_colregs(CLI::App& app, int& exit_code);
 void add_replay(CLI::App& app, int& exit_code);
+void add_view(CLI::App& app, int& exit_code);
 void add_batch(CLI::App& app, int& exit_code);
 void add_stop(CLI::App& app, int& exit_code);
 void add_log(CLI::App& app, int& exit_code);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   forehand::cli::add_encounters(app, exit_code);
   forehand::cli::add_colregs(app, exit_code);
   forehand::cli::add_replay(app, exit_code);
+  forehand::cli::add_view(app, exit_code);
   forehand::cli::add_batch(app, exit_code);
   forehand::cli::add_stop(app, exit_code);
   forehand::cli::add_log(app, exit_code);

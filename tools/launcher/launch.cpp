@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <thread>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "tools/launcher/stop.hpp"
 #include "tools/summary/summary.hpp"
 #include "shoreside/shoreside_apps.hpp"
+#include "shoreside/viewer/viewer_app.hpp"
 #include "vehicles/vessel_apps.hpp"
 
 namespace forehand::tools {
@@ -119,6 +121,20 @@ void stop_all(std::vector<Child>& children, bool loggers) {
   }
 }
 
+// The viewer writes its address once it serves (the port may be the next free one): wait a
+// moment for it and print it, the way a user expects to learn where to point the browser.
+void announce_viewer(const fs::path& file, bool quiet) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < deadline && !fs::exists(file)) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("address")) {
+    std::cerr << "forehand launch: the viewer did not start serving within 5 s (see apps/shoreside_viewer.log)\n";
+  } else if (!quiet) {
+    std::cerr << "forehand launch: viewer at " << j["address"].get<std::string>() << "\n";
+  }
+}
+
 }  // namespace
 
 fs::path executable_dir() {
@@ -164,6 +180,10 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   // the launcher's own stop), in case the launcher is stopped or hung rather than dead.
   char deadline_text[32];
   std::snprintf(deadline_text, sizeof deadline_text, "%.3f", m.duration + kAppDeadlineWallS * m.warp);
+  // The viewer's page commands the fleet only with this launch's token (printed, and kept in
+  // launch.json for `forehand view` and for whoever may command this launch).
+  const std::string viewer_token = shoreside::new_page_token();
+  const fs::path viewer_file = fs::absolute(dir.root) / "viewer.json";
   // One process group per vessel and one for the shoreside, so each can be signalled whole.
   auto start_group = [&](const std::string& group_name, const std::vector<const app::AppInfo*>& apps) {
     pid_t group = 0;
@@ -174,6 +194,7 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
                                     // An app restarted by hand with this argv picks its state up from the run's logs.
                                     "--run-dir", fs::absolute(dir.root).string()};
       if (!info->shoreside) argv.insert(argv.end(), {"--vessel", group_name});
+      if (info->kind == "viewer") argv.insert(argv.end(), {"--token", viewer_token, "--url-file", viewer_file.string()});
       c.pid = spawn(argv, c.output, group);
       c.argv = argv;
       if (c.pid < 0) std::cerr << "forehand launch: cannot start " << group_name << "/" << info->kind << "\n";
@@ -181,7 +202,7 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
       children.push_back(c);
     }
   };
-  if (wanted("shoreside")) start_group("shoreside", shoreside::shoreside_apps());
+  if (wanted("shoreside")) start_group("shoreside", shoreside::launched_shoreside_apps(m));
   for (const auto& v : m.vessels)
     if (wanted(v.name)) start_group(v.name, vehicles::vessel_apps(m, v));
   // launch.json: the shared clock and every process, so a group or an app can be restarted by
@@ -199,12 +220,15 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
     info["processes"].push_back({{"group", c.group}, {"app", c.app}, {"pid", c.pid},
                                  {"start_ticks", process_start_ticks(c.pid)}, {"argv", c.argv}});
   }
+  const bool with_viewer = wanted("shoreside") && shoreside::viewer_settings(m).present;
+  if (with_viewer) info["viewer"] = {{"token", viewer_token}, {"url_file", viewer_file.string()}};
   write_file_atomically(dir.root / "launch.json", info.dump(2) + "\n");
   const LaunchRegistration registration(dir.root);  // `forehand stop MISSION` finds the launch by it
   if (!opt.quiet) {
     std::cerr << "forehand launch: " << m.vessels.size() << " vessel group(s), " << children.size()
               << " processes, warp " << m.warp << ", run directory " << dir.root.string() << "\n";
   }
+  if (with_viewer) announce_viewer(viewer_file, opt.quiet);
 
   int died = 0;
   double next_progress = 0;

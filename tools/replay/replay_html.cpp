@@ -1,34 +1,18 @@
 #include "tools/replay/replay_html.hpp"
 
-#include <array>
 #include <cmath>
-#include <stdexcept>
 
-#include "tools/replay/replay_page.hpp"
+#include "shoreside/viewer/page/fleet_page.hpp"
+#include "shoreside/viewer/page/page_colours.hpp"
 
 namespace forehand::replay {
 
 namespace {
-
-// Blues, purples, greens and browns: none close to the encounter classes' yellow, orange and
-// red, nor to the grey lane, so a track pixel is never mistaken for either.
-constexpr std::array<const char*, 10> kTrackPalette = {"#1f5fd6", "#8e24aa", "#00897b", "#d81b8c", "#6d4c41",
-                                                       "#283593", "#0097c4", "#558b2f", "#7e57c2", "#37474f"};
-
 double round_to(double v, double unit) { return std::round(v / unit) * unit; }
-
-constexpr const char* kPlaceholder = "__REPLAY_DATA__";
-
 }  // namespace
 
-std::string track_colour(size_t i) { return kTrackPalette[i % kTrackPalette.size()]; }
-
-std::string encounter_colour(const std::string& event_class) {
-  if (event_class == "encounter") return "#f2c200";
-  if (event_class == "near_miss") return "#f57c00";
-  if (event_class == "collision") return "#e0001b";
-  return "#9e9e9e";
-}
+std::string track_colour(size_t i) { return shoreside::track_colour(i); }
+std::string encounter_colour(const std::string& event_class) { return shoreside::encounter_colour(event_class); }
 
 nlohmann::json to_page_json(const ReplayData& d) {
   using nlohmann::json;
@@ -76,25 +60,6 @@ nlohmann::json to_page_json(const ReplayData& d) {
   return j;
 }
 
-std::string render_html(const ReplayData& data) {
-  // Invalid UTF-8 from a damaged log becomes U+FFFD instead of an exception.
-  std::string json = to_page_json(data).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  // Inside <script> only "</script" or "<!--" could end the block early; '<' appears in JSON
-  // only inside strings, where \u003c means the same.
-  std::string safe;
-  safe.reserve(json.size());
-  for (char c : json) {
-    if (c == '<') {
-      safe += "\\u003c";
-    } else {
-      safe += c;
-    }
-  }
-  std::string page = kReplayPage;
-  const size_t at = page.find(kPlaceholder);
-  if (at == std::string::npos) throw std::logic_error("replay page template has no data placeholder");
-  page.replace(at, std::char_traits<char>::length(kPlaceholder), safe);
-  return page;
-}
+std::string render_html(const ReplayData& data) { return shoreside::fleet_page(to_page_json(data)); }
 
 }  // namespace forehand::replay

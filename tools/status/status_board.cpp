@@ -11,7 +11,7 @@ namespace forehand::tools {
 
 std::vector<ExpectedApp> expected_apps(const mission::Mission& m) {
   std::vector<ExpectedApp> out;
-  for (const auto* info : shoreside::shoreside_apps()) out.push_back({"shoreside", info->kind});
+  for (const auto* info : shoreside::launched_shoreside_apps(m)) out.push_back({"shoreside", info->kind});
   for (const auto& v : m.vessels) {
     for (const auto* info : vehicles::vessel_apps(m, v)) out.push_back({v.name, info->kind});
   }

@@ -36,6 +36,8 @@ void BridgeApp::on_attach(app::Bus& bus) {
   bus.subscribe_raw("NODE_REPORT_LOCAL", [this](const uint8_t* d, int n) { forward("NODE_REPORT", app::Lane::reports, d, n); });
   bus.subscribe_raw("COMMAND_ACK", [this](const uint8_t* d, int n) { forward("COMMAND_ACK", app::Lane::commands, d, n); });
   bus.subscribe_raw("APPCAST", [this](const uint8_t* d, int n) { forward("APPCAST", app::Lane::reports, d, n); });
+  // The helm's shapes go out only when they change, so none may be lost on the way: reliable.
+  bus.subscribe_raw("VISUAL", [this](const uint8_t* d, int n) { forward("VISUAL", app::Lane::commands, d, n); });
 }
 
 void BridgeApp::iterate(double now) {
@@ -75,7 +77,8 @@ const app::AppInfo& BridgeApp::info() {
       "the vessel's link to the shoreside over Cyclone DDS",
       {{"NODE_REPORT_LOCAL", "fhmsg.node_report_t", "own node report, sent to the shoreside", "name=henry x=12 y=-40"},
        {"COMMAND_ACK", "fhmsg.command_ack_t", "acknowledgements, sent to the shoreside", "vessel=henry verb=DEPLOY"},
-       {"APPCAST", "fhmsg.appcast_t", "every app's status, sent to the shoreside", "app=helm node=henry"}},
+       {"APPCAST", "fhmsg.appcast_t", "every app's status, sent to the shoreside", "app=helm node=henry"},
+       {"VISUAL", "fhmsg.visual_t", "the helm's shapes, sent to the shoreside (for viewers)", "source=density label=lane kind=polygon"}},
       {{"NODE_REPORT", "fhmsg.node_report_t", "other vessels' reports relayed by shoreside comms", "name=abe x=80 y=20"},
        {"COMMAND", "fhmsg.command_t", "commands from the shoreside", "target=all verb=DEPLOY"}},
       // (MISSION, the shoreside's mission text, is read off the fleet link and put on no bus.)

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "clock/clock.hpp"
@@ -325,29 +326,44 @@ void HelmApp::publish_state(double now) {
   bus().publish("HELM_STATE", s);
 }
 
+void HelmApp::publish_visual(double now, const std::string& source, const Visual& v) {
+  fhmsg::visual_t m;
+  m.utime = clock::to_utime(now);
+  m.vessel = node();
+  m.source = source;
+  m.label = v.label;
+  m.kind = v.kind;
+  m.active = v.active;
+  m.n = static_cast<int32_t>(v.points.size());
+  for (const auto& p : v.points) {
+    m.xs.push_back(p.x());
+    m.ys.push_back(p.y());
+  }
+  bus().publish("VISUAL", m);
+}
+
 void HelmApp::publish_visuals(double now) {
   // Only changes go out: viewers keep the last shape per (behavior, label).
+  std::set<std::pair<std::string, std::string>> current;
   for (const auto& b : behaviors_) {
     for (const Visual& v : b->visuals()) {
-      const std::string key = b->name() + "/" + v.label;
+      const auto key = std::make_pair(b->name(), v.label);
+      current.insert(key);
       auto it = posted_visuals_.find(key);
       if (it != posted_visuals_.end() && it->second == v) continue;
       if (it == posted_visuals_.end() && !v.active) continue;
       posted_visuals_[key] = v;
-      fhmsg::visual_t m;
-      m.utime = clock::to_utime(now);
-      m.vessel = node();
-      m.source = b->name();
-      m.label = v.label;
-      m.kind = v.kind;
-      m.active = v.active;
-      m.n = static_cast<int32_t>(v.points.size());
-      for (const auto& p : v.points) {
-        m.xs.push_back(p.x());
-        m.ys.push_back(p.y());
-      }
-      bus().publish("VISUAL", m);
+      publish_visual(now, b->name(), v);
     }
+  }
+  // A retired behavior (a completed avoidance) takes its shapes with it.
+  for (auto it = posted_visuals_.begin(); it != posted_visuals_.end();) {
+    if (current.count(it->first)) {
+      ++it;
+      continue;
+    }
+    if (it->second.active) publish_visual(now, it->first.first, Visual{it->second.label, it->second.kind, false, {}});
+    it = posted_visuals_.erase(it);
   }
 }
 

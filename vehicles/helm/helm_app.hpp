@@ -53,6 +53,7 @@ class HelmApp : public app::App {
   void publish_desired(double now, double heading, double speed, bool allstop);
   void publish_state(double now);
   void publish_visuals(double now);
+  void publish_visual(double now, const std::string& source, const Visual& v);
   /// HELM_GOAL when the goal changed, else at most every kGoalPeriod: a late or restarted
   /// subscriber has it within a period. Without behaviors_ran the last goal is only repeated.
   void publish_goal(double now, bool behaviors_ran);
@@ -95,7 +96,7 @@ class HelmApp : public app::App {
   double goal_time_ = -1;  // when HELM_GOAL last went out; -1 never
   std::vector<std::string> relaxed_;  // constraints the last decision dropped (ivp::Decision::relaxed)
   double desired_heading_ = 0, desired_speed_ = 0;
-  std::map<std::string, Visual> posted_visuals_;
+  std::map<std::pair<std::string, std::string>, Visual> posted_visuals_;  // by behavior, label
   int64_t commands_ = 0;
 };
 

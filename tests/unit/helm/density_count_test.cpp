@@ -112,13 +112,25 @@ TEST(DensityCountBehavior, SpeedOnlyObjectiveFromTheTable) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_NE(lines[0].find("planned phase"), std::string::npos) << lines[0];
   const auto vis = b.visuals();
-  ASSERT_EQ(vis.size(), 4u);
+  ASSERT_EQ(vis.size(), 10u);  // lane, activation and transition points, vector, a marker per phase
   EXPECT_EQ(vis[0].label, "lane");
   EXPECT_EQ(vis[0].points, kLane);
   EXPECT_FALSE(vis[1].active);  // past the activation point
   EXPECT_TRUE(vis[2].active);
   EXPECT_NEAR((vis[2].points[0] - geom::Vec2{-10, -75}).norm(), 0, 1e-9);  // 70 m before x = 60
   EXPECT_EQ(vis[3].kind, "vector");
+  // The phase as a marker at the lane's first corner: only the current phase's is shown.
+  std::vector<std::string> shown;
+  for (size_t i = 4; i < vis.size(); ++i) {
+    EXPECT_EQ(vis[i].kind, "marker");
+    if (vis[i].active) {
+      shown.push_back(vis[i].label);
+      EXPECT_EQ(vis[i].points.front(), kLane.front());
+    } else {
+      EXPECT_TRUE(vis[i].points.empty());
+    }
+  }
+  EXPECT_EQ(shown, std::vector<std::string>{"phase: planned phase"});
 }
 
 TEST(DensityCountBehavior, IdleAndSaysSoWithoutFreshDensity) {

@@ -20,7 +20,7 @@ size_t count(const std::string& s, const std::string& what) {
 
 // The JSON the page carries, cut out of the page the way a browser's parser would see it.
 nlohmann::json embedded_json(const std::string& page) {
-  const std::string open = "<script id=\"replay-data\" type=\"application/json\">";
+  const std::string open = "<script id=\"fleet-data\" type=\"application/json\">";
   const size_t from = page.find(open);
   EXPECT_NE(from, std::string::npos);
   const size_t start = from + open.size();
@@ -35,7 +35,7 @@ TEST(ReplayHtml, PageIsSelfContainedAndCarriesTheRun) {
   for (const char* external : {"http://", "https://", "<link", " src=", "@import", "url(", "fetch(", "XMLHttpRequest"}) {
     EXPECT_EQ(page.find(external), std::string::npos) << "page references something outside itself: " << external;
   }
-  EXPECT_EQ(page.find("__REPLAY_DATA__"), std::string::npos);
+  EXPECT_EQ(page.find("__FLEET_DATA__"), std::string::npos);
   const nlohmann::json j = embedded_json(page);
   EXPECT_EQ(j["mission"], "replay_fixture");
   ASSERT_EQ(j["vessels"].size(), 2u);

@@ -60,6 +60,8 @@ std::optional<ivp::Function> AvdColregsBehavior::run(const HelmContext& ctx) {
     return std::nullopt;
   }
   const cpa::Track os{ctx.pos, ctx.heading, ctx.speed};
+  own_ = ctx.pos;
+  target_ = cn->now.pos;
   std::optional<colregs::Steering> steering;
   if (std::isfinite(ctx.desired_heading) && std::isfinite(ctx.desired_speed)) {
     steering = colregs::Steering{ctx.desired_heading, ctx.desired_speed};
@@ -82,6 +84,12 @@ std::optional<ivp::Function> AvdColregsBehavior::run(const HelmContext& ctx) {
       return std::nullopt;
   }
   return std::nullopt;
+}
+
+std::vector<Visual> AvdColregsBehavior::visuals() const {
+  const bool on = !completed_ && last_.mode != colregs::Mode::none;
+  // Erased, it carries no points, so it does not change (and get re-sent) while idle.
+  return {Visual{"target", "vector", on, on ? std::vector<geom::Vec2>{own_, target_} : std::vector<geom::Vec2>{}}};
 }
 
 bool AvdColregsBehavior::just_completed() {

@@ -73,6 +73,8 @@ class AvdColregsBehavior : public Behavior {
   double priority() const override { return last_.pwt; }
   std::vector<ivp::Constraint> take_constraints() override { return std::move(last_.constraints); }
   void status(std::vector<std::string>& lines) const override;
+  /// While it has a mode: a vector from ownship to the contact it avoids ("target").
+  std::vector<Visual> visuals() const override;
 
   const std::string& contact() const { return contact_; }
   bool completed() const { return completed_; }
@@ -85,6 +87,7 @@ class AvdColregsBehavior : public Behavior {
   bool completed_ = false;
   bool completed_now_ = false;
   std::string why_;
+  geom::Vec2 own_{0, 0}, target_{0, 0};
 };
 
 }  // namespace forehand::vehicles

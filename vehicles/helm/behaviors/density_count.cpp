@@ -186,10 +186,18 @@ std::vector<Visual> DensityCountBehavior::visuals() const {
     return Visual{label, kind, on, on ? std::move(pts) : std::vector<geom::Vec2>{}};
   };
   const bool before_t = have_points_ && !past_transition_;
-  return {shape("lane", "polygon", true, lane_.vertices()),
-          shape("activation_point", "point", have_points_ && !past_activation_, {apoint_}),
-          shape("transition_point", "point", before_t, {tpoint_}),
-          shape("to_transition", "vector", before_t, {pos_, tpoint_})};
+  std::vector<Visual> out{shape("lane", "polygon", true, lane_.vertices()),
+                          shape("activation_point", "point", have_points_ && !past_activation_, {apoint_}),
+                          shape("transition_point", "point", before_t, {tpoint_}),
+                          shape("to_transition", "vector", before_t, {pos_, tpoint_})};
+  // The phase as a marker at the lane's first corner: one shape per phase, only the current one
+  // shown, so a viewer that keeps the last shape per label shows the phase without parsing text.
+  const auto& corners = lane_.vertices();
+  for (Phase p : {Phase::idle, Phase::no_lane_ahead, Phase::preplanned, Phase::planned, Phase::past_transition, Phase::in_lane}) {
+    out.push_back(shape((std::string("phase: ") + to_string(p)).c_str(), "marker", p == phase_ && !corners.empty(),
+                        corners.empty() ? std::vector<geom::Vec2>{} : std::vector<geom::Vec2>{corners.front()}));
+  }
+  return out;
 }
 
 }  // namespace forehand::vehicles
