@@ -166,8 +166,7 @@ void HelmApp::track_contacts(double now) {
 
 void HelmApp::retire_completed() {
   for (size_t i = 0; i < behaviors_.size();) {
-    const auto* avd = dynamic_cast<const AvdColregsBehavior*>(behaviors_[i].get());
-    if (avd && avd->completed()) {
+    if (behaviors_[i]->retired()) {
       behaviors_.erase(behaviors_.begin() + static_cast<std::ptrdiff_t>(i));
       was_running_.erase(was_running_.begin() + static_cast<std::ptrdiff_t>(i));
       ++retired_;
@@ -235,6 +234,10 @@ void HelmApp::iterate(double now) {
       continue;
     }
     was_running_[i] = true;
+    if (b.out_of_time(now)) {  // its duration is over: completed, and it runs no more
+      if (b.take_timeout() && !b.common().on_complete.empty()) completions.push_back(b.common().on_complete);
+      continue;
+    }
     auto grid = b.run(ctx_);
     if (!b.error().empty()) error = b.name() + ": " + b.error();
     if (b.just_completed() && !b.common().on_complete.empty()) completions.push_back(b.common().on_complete);

@@ -226,7 +226,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "          name: s\n"
                 "          inner_radiu: 3\n",
                 8, "vessels[0].helm.behaviors[0].inner_radiu", "unknown key",
-                "type, name, pwt, mode, on_complete, center_activate, point, inner_radius, outer_radius, "
+                "type, name, pwt, mode, on_complete, duration, center_activate, point, inner_radius, outer_radius, "
                 "outer_speed, transit_speed"},
         BadCase{"negative_repeat", Stage::validate,
                 "name: t\n"

@@ -1,4 +1,5 @@
 #include "vehicles/helm/behaviors/avd_colregs.hpp"
+#include "vehicles/helm/behaviors/registry.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -108,6 +109,30 @@ void AvdColregsBehavior::status(std::vector<std::string>& lines) const {
   if (avd_.classifier().has_ref()) os << " ref=" << avd_.classifier().ref_heading();
   if (!why_.empty()) os << "  " << why_;
   lines.push_back(os.str());
+}
+
+const BehaviorKind& avd_colregs_kind() {
+  static const BehaviorKind k{
+      "avd_colregs", "BHV_AvdColregsV19", "COLREGS avoidance, spawned per alerted contact",
+      [](const BehaviorEntry& e, HelmBehaviors& out) {
+        AvdColregsConfig c = e.read(AvdColregsConfig{});
+        c.finish();
+        out.templates.push_back(c);
+      },
+      [](std::ostream& os, int indent) {
+        AvdColregsConfig av;
+        av.common.type = "avd_colregs";
+        av.common.name = "avdcol_";
+        av.common.pwt = 300;
+        av.common.mode = "SURVEYING";
+        av.params.completed_dist = 70;
+        av.params.max_util_cpa_dist = 30;
+        av.params.min_util_cpa_dist = 10;
+        av.params.pwt_inner_dist = 20;
+        av.params.pwt_outer_dist = 60;
+        print_entry(os, indent, "COLREGS avoidance: a template, spawned as avdcol_<contact> for each alerted contact", av);
+      }};
+  return k;
 }
 
 }  // namespace forehand::vehicles

@@ -76,6 +76,7 @@ class AvdColregsBehavior : public Behavior {
   /// While it has a mode: a vector from ownship to the contact it avoids ("target").
   std::vector<Visual> visuals() const override;
 
+  bool retired() const override { return completed_; }
   const std::string& contact() const { return contact_; }
   bool completed() const { return completed_; }
   const colregs::StepResult& last() const { return last_; }

@@ -5,6 +5,7 @@
 #include <fhmsg/density_sweep_t.hpp>
 #include <fhmsg/density_t.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <string>
@@ -56,17 +57,23 @@ struct BehaviorCommon {
   double pwt = 100;          // priority weight
   std::string mode;          // the helm mode it runs in, e.g. SURVEYING (matches a ':' field of the mode)
   std::string on_complete;   // helm command applied when the behavior completes: RETURN, STATION, ALLSTOP or ""
+  double duration = -1;      // mission seconds it runs before it completes (MOOS duration); < 0 = no limit
 };
+
+/// The `type:` names of every behavior kind (registry.cpp).
+std::vector<std::string> behavior_types();
 
 template <class V>
 void visit(V& v, BehaviorCommon& c) {
   using mission::Limits;
-  v("type", c.type, "behavior type", mission::Choices{{"waypoint", "return", "station_keep", "density_count", "avd_colregs"}});
+  v("type", c.type, "behavior type", mission::Choices{behavior_types()});
   v("name", c.name, "behavior name (unique within the helm)");
   v("pwt", c.pwt, "priority weight", Limits::at_least(0));
   v("mode", c.mode, "helm mode the behavior runs in (SURVEYING, RETURNING, STATION-KEEPING, or any ':' field)");
   v("on_complete", c.on_complete, "command the helm applies when the behavior completes",
     mission::Choices{{"", "RETURN", "STATION", "ALLSTOP"}});
+  v("duration", c.duration, "mission seconds of running before the behavior completes (-1: no limit; the clock starts at its first run)",
+    Limits::at_least(-1));
 }
 
 class Behavior {
@@ -94,8 +101,29 @@ class Behavior {
   virtual std::vector<Visual> visuals() const { return {}; }
   virtual int waypoints_reached() const { return 0; }
   virtual int laps() const { return 0; }
+  /// True when the helm should drop the behavior (a completed spawned avoidance).
+  virtual bool retired() const { return false; }
   /// Non-empty when the behavior cannot produce a safe objective: the helm then stops the vessel.
   const std::string& error() const { return error_; }
+
+  /// The `duration` clock (MOOS duration, idle time counting): true from the iteration at or after
+  /// `duration` mission seconds since the first run; the helm then completes the behavior once.
+  bool out_of_time(double now) {
+    if (common_.duration < 0) return false;
+    if (first_run_ < 0) first_run_ = now;
+    return now - first_run_ >= common_.duration;
+  }
+  /// True once: the iteration the duration ran out (the helm applies on_complete then).
+  bool take_timeout() {
+    if (timed_out_) return false;
+    timed_out_ = true;
+    return true;
+  }
+  /// Seconds left of the duration (infinite without one).
+  double time_left(double now) const {
+    if (common_.duration < 0) return std::numeric_limits<double>::infinity();
+    return first_run_ < 0 ? common_.duration : std::max(0.0, common_.duration - (now - first_run_));
+  }
 
   const BehaviorCommon& common() const { return common_; }
   const std::string& name() const { return common_.name; }
@@ -105,6 +133,8 @@ class Behavior {
 
  private:
   BehaviorCommon common_;
+  double first_run_ = -1;
+  bool timed_out_ = false;
 };
 
 }  // namespace forehand::vehicles

@@ -1,4 +1,5 @@
 #include "vehicles/helm/behaviors/density_count.hpp"
+#include "vehicles/helm/behaviors/registry.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -198,6 +199,25 @@ std::vector<Visual> DensityCountBehavior::visuals() const {
                         corners.empty() ? std::vector<geom::Vec2>{} : std::vector<geom::Vec2>{corners.front()}));
   }
   return out;
+}
+
+const BehaviorKind& density_count_kind() {
+  static const BehaviorKind k{
+      "density_count", "BHV_DensityCount (the thesis)", "plans ownship's speed ahead of a traffic lane",
+      [](const BehaviorEntry& e, HelmBehaviors& out) {
+        out.fixed.push_back(std::make_unique<DensityCountBehavior>(e.read(DensityCountConfig{})));
+      },
+      [](std::ostream& os, int indent) {
+        DensityCountConfig dc;
+        dc.common.type = "density_count";
+        dc.common.name = "density_count";
+        dc.common.pwt = 200;
+        dc.polygon = {{60, 90}, {110, 90}, {110, -270}, {60, -270}};
+        dc.transition_distance = 70;
+        dc.transition_period = 120;
+        print_entry(os, indent, "the planned phase before a traffic lane (needs the density app's DENSITY)", dc);
+      }};
+  return k;
 }
 
 }  // namespace forehand::vehicles

@@ -1,4 +1,5 @@
 #include "vehicles/helm/behaviors/station_keep.hpp"
+#include "vehicles/helm/behaviors/registry.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +49,22 @@ void StationKeepBehavior::status(std::vector<std::string>& lines) const {
 
 std::vector<Visual> StationKeepBehavior::visuals() const {
   return {{"station", "point", active_, {station_}}};
+}
+
+const BehaviorKind& station_keep_kind() {
+  static const BehaviorKind k{
+      "station_keep", "BHV_StationKeep", "holds position near a station point",
+      [](const BehaviorEntry& e, HelmBehaviors& out) {
+        out.fixed.push_back(std::make_unique<StationKeepBehavior>(e.read(StationKeepConfig{})));
+      },
+      [](std::ostream& os, int indent) {
+        StationKeepConfig s;
+        s.common.type = "station_keep";
+        s.common.name = "station";
+        s.common.mode = "STATION-KEEPING";
+        print_entry(os, indent, "keep station (BHV_StationKeep)", s);
+      }};
+  return k;
 }
 
 }  // namespace forehand::vehicles

@@ -1,4 +1,5 @@
 #include "vehicles/helm/behaviors/waypoint.hpp"
+#include "vehicles/helm/behaviors/registry.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -89,5 +90,66 @@ double WaypointBehavior::leg_speed() const {
 int WaypointBehavior::waypoints_reached() const { return reached_total_; }
 // A return leg is one trip home, not a lap of a route.
 int WaypointBehavior::laps() const { return config_.go_home ? 0 : laps_total_; }
+
+namespace {
+
+// repeat is a string ("forever" or N); checked here so the error names its own line and key.
+bool valid_repeat(const std::string& s) {
+  if (s == "forever") return true;
+  if (s.empty()) return false;
+  for (char ch : s)
+    if (ch < '0' || ch > '9') return false;
+  return s.size() <= 9;
+}
+
+}  // namespace
+
+const BehaviorKind& waypoint_kind() {
+  static const BehaviorKind k{
+      "waypoint", "BHV_Waypoint", "follows a list of points",
+      [](const BehaviorEntry& e, HelmBehaviors& out) {
+        WaypointConfig c = e.read(WaypointConfig{});
+        if (!valid_repeat(c.repeat)) {
+          e.fail("repeat", "'" + c.repeat + "' is not a whole number >= 0 or forever", "a whole number >= 0 | forever");
+        }
+        out.fixed.push_back(std::make_unique<WaypointBehavior>(c, geom::Vec2{e.vessel.start.x, e.vessel.start.y}));
+      },
+      [](std::ostream& os, int indent) {
+        WaypointConfig w;
+        w.common.type = "waypoint";
+        w.common.name = "waypt_survey";
+        w.common.mode = "SURVEYING";
+        w.common.on_complete = "RETURN";
+        w.params.points = {{60, -40}, {60, -160}, {150, -160}, {180, -100}, {150, -40}};
+        w.params.speed = 2;
+        w.repeat = "2";
+        print_entry(os, indent, "follow points (BHV_Waypoint)", w);
+      }};
+  return k;
+}
+
+const BehaviorKind& return_kind() {
+  static const BehaviorKind k{
+      "return", "BHV_Waypoint", "a waypoint leg home (the start position unless point is given)",
+      [](const BehaviorEntry& e, HelmBehaviors& out) {
+        WaypointConfig c;
+        c.go_home = true;
+        c.has_point = static_cast<bool>(e.node["point"]);
+        c.common.on_complete = "STATION";
+        c = e.read(c);
+        out.fixed.push_back(std::make_unique<WaypointBehavior>(c, geom::Vec2{e.vessel.start.x, e.vessel.start.y}));
+      },
+      [](std::ostream& os, int indent) {
+        WaypointConfig r;
+        r.go_home = true;
+        r.common.type = "return";
+        r.common.name = "waypt_return";
+        r.common.mode = "RETURNING";
+        r.common.on_complete = "STATION";
+        r.params.speed = 2;
+        print_entry(os, indent, "a return leg: a waypoint to home (the start position unless point is given)", r);
+      }};
+  return k;
+}
 
 }  // namespace forehand::vehicles
