@@ -1,7 +1,7 @@
 # forehand_tools: run directories, log summaries, log tools (any channel, by the .lcm definitions), encounter analysis, COLREGS
 # evaluation, the launcher, batch experiments and the replay, shared by the CLI and tests.
 file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp encounters/*.cpp colregs/*.cpp
-  replay/*.cpp batch/*.cpp status/*.cpp log/*.cpp)
+  replay/*.cpp batch/*.cpp status/*.cpp log/*.cpp missiongen/*.cpp)
 # The replay page template becomes a C++ string at build time (replay/embed_page.cmake).
 set(REPLAY_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/replay_page.cpp)
 add_custom_command(

@@ -6,7 +6,9 @@
 namespace forehand::app {
 
 namespace {
-constexpr size_t kChunkBytes = size_t{1} << 20;
+// A step's messages on one bus take a few KiB; the chunk is zeroed when made, so 1 MiB per
+// community was 1 GiB resident for 1000 vessels. A bigger message gets a chunk of its size.
+constexpr size_t kChunkBytes = size_t{64} << 10;
 }  // namespace
 
 LocalHub::Route& LocalHub::route(const std::string& channel) {

@@ -1,6 +1,8 @@
 #include "comms/comms_relay.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,7 +56,9 @@ bool within_comms(const CommsParams& p, const Report& from, const Report& to) {
   return range(from, to) <= p.comms_range * factor(p.stealth, from.name) * factor(p.earange, to.name);
 }
 
-CommsRelay::CommsRelay(CommsParams params) : params_(std::move(params)) { validate(params_); }
+CommsRelay::CommsRelay(CommsParams params, Search search) : params_(std::move(params)), search_(search) {
+  validate(params_);
+}
 
 void CommsRelay::set_params(CommsParams params) {
   validate(params);
@@ -78,7 +82,7 @@ bool CommsRelay::is_forgotten(const Entry& e, double now) const {
   return params_.stale_time > 0 && now - e.received > kForgetFactor * params_.stale_time;
 }
 
-std::vector<std::pair<std::string, Report>> CommsRelay::relays(double now) {
+void CommsRelay::forget_silent(double now) {
   for (auto it = vessels_.begin(); it != vessels_.end();) {
     if (is_forgotten(it->second, now)) {
       const std::string& gone = it->first;
@@ -88,12 +92,53 @@ std::vector<std::pair<std::string, Report>> CommsRelay::relays(double now) {
       ++it;
     }
   }
+}
+
+std::vector<size_t> CommsRelay::receivers_in_reach(const Vessel& from, const std::vector<Vessel*>& vessels,
+                                                   const geom::UniformGrid* grid) const {
+  std::vector<size_t> out;
+  const auto everyone = [&] {
+    out.resize(vessels.size());
+    for (size_t i = 0; i < out.size(); ++i) out[i] = i;
+    return out;
+  };
+  if (!grid) return everyone();
+  double max_earange = 1;
+  for (const auto& [name, value] : params_.earange) max_earange = std::max(max_earange, value);
+  const double reach = std::max(params_.critical_range, params_.comms_range * factor(params_.stealth, from.first) * max_earange);
+  // The exact tests compare rounded ranges with these bounds; the pad keeps a vessel that passes
+  // them by a rounding error inside the searched box.
+  const double r = reach * (1 + 1e-9) + 1e-6;
+  const geom::Vec2 p = fleet::position(from.second.report);
+  const auto cells = grid->cells(p.x() - r, p.y() - r, p.x() + r, p.y() + r);
+  if (cells.count() > static_cast<double>(vessels.size())) return everyone();  // cheaper than the cells
+  grid->for_each(cells, [&](size_t id) { out.push_back(id); });
+  std::sort(out.begin(), out.end());
+  return out;  // one cell per vessel, so no duplicates
+}
+
+std::vector<std::pair<std::string, Report>> CommsRelay::relays(double now) {
+  forget_silent(now);
+  std::vector<Vessel*> vessels;  // name order, so ascending indices are name order
+  vessels.reserve(vessels_.size());
+  for (auto& v : vessels_) vessels.push_back(&v);
+  std::optional<geom::UniformGrid> grid;
+  const bool any_fresh = std::any_of(vessels.begin(), vessels.end(), [](const Vessel* v) { return v->second.fresh; });
+  if (search_ == Search::grid && params_.comms_range >= 0 && any_fresh) {
+    grid.emplace(std::max({1.0, params_.critical_range, params_.comms_range}));
+    for (size_t i = 0; i < vessels.size(); ++i) {
+      const geom::Vec2 p = fleet::position(vessels[i]->second.report);
+      grid->insert(i, grid->cells(p.x(), p.y(), p.x(), p.y()));
+    }
+  }
 
   std::vector<std::pair<std::string, Report>> out;
-  for (auto& [from_name, from] : vessels_) {
+  for (Vessel* sender : vessels) {
+    auto& [from_name, from] = *sender;
     if (!from.fresh) continue;
     from.fresh = false;
-    for (const auto& [to_name, to] : vessels_) {
+    for (const size_t i : receivers_in_reach(*sender, vessels, grid ? &*grid : nullptr)) {
+      const auto& [to_name, to] = *vessels[i];
       if (to_name == from_name || is_stale(to, now)) continue;
       const bool critical = range(from.report, to.report) <= params_.critical_range;
       if (!critical) {

@@ -16,6 +16,13 @@
 // Ranges are between the latest reported positions, without extrapolation (as MOOS).
 // MOOS's drop_percentage (random loss) is left to the caller, so this stays deterministic.
 // A vessel not heard from for 20 x stale_time is forgotten (MOOS's stale forget).
+//
+// Which V are looked at: with a comms_range (>= 0), only those that a uniform grid of the latest
+// positions puts within reach of U - max(critical_range, comms_range x stealth(U) x the largest
+// earange), padded against rounding - so a relays() call costs O(N + new reports x vessels near
+// them), not O(N^2) with 1000 vessels. The tests above then run on those V exactly as on all of
+// them, so the result is the same (Search::all_pairs looks at every V, for tests to compare).
+// comms_range < 0 (no limit) reaches every vessel, so then every V is looked at.
 
 #include <map>
 #include <string>
@@ -23,6 +30,7 @@
 #include <vector>
 
 #include "fleet/report.hpp"
+#include "geom/uniform_grid.hpp"
 
 namespace forehand::comms {
 
@@ -48,11 +56,15 @@ void validate(const CommsParams& p);
 /// (not critical_range, staleness or interval).
 bool within_comms(const CommsParams& p, const Report& from, const Report& to);
 
+/// How relays() finds the receivers of a report: a grid of the positions, or every vessel (the
+/// reference the grid is tested against).
+enum class Search { grid, all_pairs };
+
 /// The relay ledger: latest report and receipt time per vessel. Not thread-safe.
 class CommsRelay {
  public:
   /// Throws std::invalid_argument (see validate) for bad parameters.
-  explicit CommsRelay(CommsParams params = {});
+  explicit CommsRelay(CommsParams params = {}, Search search = Search::grid);
 
   /// Records `r`, received at local time `now` (s, same clock as relays() and stale()). Returns
   /// false, changing nothing, when r.t is not newer than the vessel's latest report (a duplicate
@@ -78,10 +90,16 @@ class CommsRelay {
     double received = 0;  // local time of receipt, s
     bool fresh = false;   // not yet considered by relays()
   };
+  using Vessel = std::pair<const std::string, Entry>;
   bool is_stale(const Entry& e, double now) const;
   bool is_forgotten(const Entry& e, double now) const;
+  void forget_silent(double now);
+  // Indices into `vessels` (name order) of the vessels that `from` may reach, ascending.
+  std::vector<size_t> receivers_in_reach(const Vessel& from, const std::vector<Vessel*>& vessels,
+                                         const geom::UniformGrid* grid) const;
 
   CommsParams params_;
+  Search search_;
   std::map<std::string, Entry> vessels_;
   std::map<std::pair<std::string, std::string>, double> last_relay_;  // (from, to) -> local time
 };

@@ -25,6 +25,33 @@ bool event_before(const Event& l, const Event& r) {
   return std::tie(l.t_cpa, l.a, l.b) < std::tie(r.t_cpa, r.a, r.b);
 }
 
+// F's margin over encounter_range + swing_range: the ranges the proof in the header compares
+// are rounded interpolations; a metre covers their error at any sensible coordinate.
+constexpr double kKeepMargin = 1;  // m
+// A track box spanning more cells than this (a vessel that jumped kilometres within max_gap) is
+// checked against every report instead of being filed in the grid.
+constexpr double kMaxCellsPerBox = 64;
+
+// Distance between two axis-aligned boxes (0 when they overlap).
+template <class Box>
+double box_gap(const Box& a, const Box& b) {
+  const double gx = std::max({0.0, a.xmin - b.xmax, b.xmin - a.xmax});
+  const double gy = std::max({0.0, a.ymin - b.ymax, b.ymin - a.ymax});
+  return std::hypot(gx, gy);
+}
+
+template <class Box, class Track>
+Box box_of(const Track& track) {
+  Box b{track.front().p.x(), track.front().p.y(), track.front().p.x(), track.front().p.y()};
+  for (const auto& s : track) {
+    b.xmin = std::min(b.xmin, s.p.x());
+    b.ymin = std::min(b.ymin, s.p.y());
+    b.xmax = std::max(b.xmax, s.p.x());
+    b.ymax = std::max(b.ymax, s.p.y());
+  }
+  return b;
+}
+
 }  // namespace
 
 void validate(const EncounterParams& p) {
@@ -94,32 +121,116 @@ Approach closest_approach(const Vec2& r0, const Vec2& r1) {
 
 double Tally::mean_cpa() const { return count == 0 ? 0.0 : cpa_sum / count; }
 
-EncounterDetector::EncounterDetector(EncounterParams params) : params_(std::move(params)) { validate(params_); }
+EncounterDetector::EncounterDetector(EncounterParams params, PairSearch search)
+    : params_(std::move(params)), search_(search), keep_range_(0), grid_(1) {
+  validate(params_);
+  keep_range_ = params_.encounter_range + params_.swing_range + kKeepMargin;
+  grid_ = geom::UniformGrid(2 * keep_range_);  // a box of max_gap's motion spans a cell or few
+}
 
 bool EncounterDetector::add(const Report& r) {
   fleet::validate(r);
-  Vessel& v = vessels_[r.name];
+  const auto [it, created] = vessels_.try_emplace(r.name);
+  Vessel& v = it->second;
+  if (created) {
+    v.id = by_id_.size();
+    by_id_.push_back(&*it);
+  }
   if (!v.track.empty() && r.t <= v.track.back().t) return false;
+  const std::optional<double> previous_latest =
+      v.track.empty() ? std::nullopt : std::optional<double>(v.track.back().t);
   const bool after_gap = v.track.empty() || r.t - v.track.back().t > params_.max_gap;
   v.track.push_back(Sample{r.t, fleet::position(r), after_gap});
   v.group = r.group;
 
-  for (const auto& [other_name, other] : vessels_) {
-    if (other_name == r.name || other.track.empty()) continue;
-    const bool first = r.name < other_name;
-    const std::string& a = first ? r.name : other_name;
-    const std::string& b = first ? other_name : r.name;
-    const Vessel& va = first ? v : other;
-    const Vessel& vb = first ? other : v;
-    auto [it, created] = pairs_.try_emplace({a, b});
-    if (created) it->second.done = std::max(va.track.front().t, vb.track.front().t);
-    advance(a, va, b, vb, it->second);
+  if (search_ == PairSearch::all_pairs) {
+    advance_all_pairs(r.name, v);
+  } else {
+    advance_near_pairs(r.name, v, previous_latest);
   }
 
   // Keep max_gap seconds of history plus the sample just before it, which brackets them.
   const double keep_from = r.t - params_.max_gap;
   while (v.track.size() >= 2 && v.track[1].t <= keep_from) v.track.pop_front();
+  if (search_ == PairSearch::grid) refile(v);
   return true;
+}
+
+void EncounterDetector::advance_pair(const std::string& name, const Vessel& v, const std::string& other_name,
+                                     const Vessel& other, std::optional<double> start) {
+  const bool first = name < other_name;
+  const std::string& a = first ? name : other_name;
+  const std::string& b = first ? other_name : name;
+  const Vessel& va = first ? v : other;
+  const Vessel& vb = first ? other : v;
+  auto [it, created] = pairs_.try_emplace({a, b});
+  if (created) it->second.done = start ? *start : std::max(va.track.front().t, vb.track.front().t);
+  advance(a, va, b, vb, it->second);
+}
+
+void EncounterDetector::advance_all_pairs(const std::string& name, Vessel& v) {
+  for (const auto& [other_name, other] : vessels_) {
+    if (other_name == name || other.track.empty()) continue;
+    advance_pair(name, v, other_name, other, std::nullopt);
+  }
+}
+
+void EncounterDetector::advance_near_pairs(const std::string& name, Vessel& v, std::optional<double> previous_latest) {
+  const Box box = box_of<Box>(v.track);
+  std::vector<size_t> ids = near_vessels(v, box);
+  ids.insert(ids.end(), v.kept.begin(), v.kept.end());
+  std::sort(ids.begin(), ids.end(), [&](size_t l, size_t r) { return by_id_[l]->first < by_id_[r]->first; });
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (const size_t id : ids) {
+    auto& [other_name, other] = *by_id_[id];
+    // A pair taken up (again) starts where all_pairs has got to (t_s in the header); a vessel's
+    // very first report makes its pairs as all_pairs does.
+    const std::optional<double> start =
+        previous_latest ? std::optional<double>(std::min(*previous_latest, other.track.back().t)) : std::nullopt;
+    advance_pair(name, v, other_name, other, start);
+    if (box_gap(box, other.box) > keep_range_) {
+      pairs_.erase(name < other_name ? std::make_pair(name, other_name) : std::make_pair(other_name, name));
+      v.kept.erase(id);
+      other.kept.erase(v.id);
+    } else {
+      v.kept.insert(id);
+      other.kept.insert(v.id);
+    }
+  }
+}
+
+std::vector<size_t> EncounterDetector::near_vessels(const Vessel& v, const Box& box) const {
+  std::vector<size_t> out;
+  const auto near = [&](size_t id) {
+    const Vessel& other = by_id_[id]->second;
+    if (id != v.id && !other.track.empty() && box_gap(box, other.box) <= keep_range_) out.push_back(id);
+  };
+  const double f = keep_range_;
+  const auto cells = grid_.cells(box.xmin - f, box.ymin - f, box.xmax + f, box.ymax + f);
+  if (cells.count() > static_cast<double>(by_id_.size())) {
+    for (size_t id = 0; id < by_id_.size(); ++id) near(id);  // fewer vessels than cells to look in
+    return out;
+  }
+  grid_.for_each(cells, near);
+  for (const size_t id : oversized_) near(id);
+  return out;  // may repeat an id filed under several cells; the caller removes repeats
+}
+
+void EncounterDetector::refile(Vessel& v) {
+  v.box = box_of<Box>(v.track);
+  const auto cells = grid_.cells(v.box.xmin, v.box.ymin, v.box.xmax, v.box.ymax);
+  const bool oversized = cells.count() > kMaxCellsPerBox;
+  if (v.filed && oversized == v.oversized && (oversized || cells == v.cells)) return;
+  if (v.filed && v.oversized) oversized_.erase(v.id);
+  if (v.filed && !v.oversized) grid_.erase(v.id, v.cells);
+  v.filed = true;
+  v.oversized = oversized;
+  v.cells = cells;
+  if (oversized) {
+    oversized_.insert(v.id);
+  } else {
+    grid_.insert(v.id, cells);
+  }
 }
 
 std::vector<Event> EncounterDetector::take_events() {

@@ -46,10 +46,33 @@
 // order-independent up to the rounding of the CPA sums. Ignore groups are judged with each
 // vessel's group in its latest report. A pass still closing when the input ends gives no event
 // (as MOOS): its CPA is not known yet.
+//
+// Which pairs are advanced (PairSearch::grid, the default). Advancing every pair on every report
+// is O(N^2) per report interval; with 1000 vessels most pairs are kilometres apart. So a pair is
+// kept (and advanced) only while the bounding boxes of the two retained tracks are within
+// F = encounter_range + swing_range + 1 m of each other; a uniform grid of those boxes finds the
+// pairs to take up on each report, and a pair whose boxes part beyond F is dropped. A pair taken
+// up again starts fresh at t_s = the lesser of the two vessels' latest report times before this
+// report - where PairSearch::all_pairs (every pair, always: the reference) has got to - and the
+// events are the same, because:
+//   * At t_s the range is > F (both positions lie in the boxes, which were more than F apart), or
+//     one track does not cover t_s, so the next piece is a hole and both versions are fresh.
+//   * At any piece end with range r, a pair is opening with peak >= r, closing with low >= r - s
+//     (s = swing_range; a larger rise would have opened it), or fresh after a hole.
+//   * So at t_s all_pairs' pair is opening with peak > F or closing with low > F - s, and so is a
+//     fresh pair after its first piece. From such a state, until the first fall to a range
+//     <= encounter_range (D), every closing low stays > D and every opening peak > D + s; at that
+//     fall both become closing with that very low. Before it, only passes with CPA > D end, which
+//     give no event. From there on both see the same pieces and are the same.
+//   * If all_pairs made the pair later than t_s (its first reports came late), the pieces up to
+//     its start are holes for the grid's pair too (a track's front only moves on), so both start
+//     fresh at the same time.
+// Pairs are advanced in name order as in all_pairs, so even the rounding of the CPA sums agrees.
 
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -57,6 +80,7 @@
 
 #include "fleet/report.hpp"
 #include "geom/angles.hpp"
+#include "geom/uniform_grid.hpp"
 
 namespace forehand::encounter {
 
@@ -131,11 +155,15 @@ struct Totals {
 /// Counts `e` into `totals` (its class's tally, every event's, the worst collision).
 void add_to_totals(Totals& totals, const Event& e);
 
+/// Which pairs add() advances: those a grid of track boxes finds near (see above), or every pair
+/// (the reference the grid is tested against).
+enum class PairSearch { grid, all_pairs };
+
 /// Pairwise CPA monitor over a stream of node reports. Not thread-safe.
 class EncounterDetector {
  public:
   /// Throws std::invalid_argument (see validate) for bad parameters.
-  explicit EncounterDetector(EncounterParams params = {});
+  explicit EncounterDetector(EncounterParams params = {}, PairSearch search = PairSearch::grid);
 
   /// Takes one report and advances every pair of its vessel up to the new horizon; events found
   /// are queued for take_events(). Returns false, changing nothing, when the report is not newer
@@ -157,10 +185,21 @@ class EncounterDetector {
     geom::Vec2 p = geom::Vec2::Zero();
     bool after_gap = true;  // not joined to the sample before (first sample, or gap > max_gap)
   };
+  struct Box {
+    double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
+  };
   struct Vessel {
     std::string group;          // from the latest report
     std::deque<Sample> track;   // time-ordered; at most max_gap of history plus one sample
+    // PairSearch::grid only:
+    size_t id = 0;              // index in by_id_
+    Box box;                    // of the track's samples
+    geom::UniformGrid::Cells cells;  // where the box is filed in grid_ (unless oversized)
+    bool filed = false;         // in grid_ or oversized_
+    bool oversized = false;     // box too large for the grid: filed in oversized_ instead
+    std::set<size_t> kept;      // ids of the vessels it has a kept pair with
   };
+  using Node = std::pair<const std::string, Vessel>;
   enum class Phase { fresh, opening, closing };
   struct Low {
     double range = 0, t = 0;
@@ -175,6 +214,12 @@ class EncounterDetector {
 
   // Position of v over [t0, t1] as its two endpoints, or nothing when the track has a hole there.
   static std::optional<std::pair<geom::Vec2, geom::Vec2>> piece(const Vessel& v, double t0, double t1);
+  void advance_all_pairs(const std::string& name, Vessel& v);
+  void advance_near_pairs(const std::string& name, Vessel& v, std::optional<double> previous_latest);
+  std::vector<size_t> near_vessels(const Vessel& v, const Box& box) const;
+  void refile(Vessel& v);
+  void advance_pair(const std::string& name, const Vessel& v, const std::string& other_name, const Vessel& other,
+                    std::optional<double> start);
   void advance(const std::string& a, const Vessel& va, const std::string& b, const Vessel& vb, Pair& pair);
   void walk_piece(const std::string& a, const std::string& b, Pair& pair, double t0, double t1,
                   const std::pair<geom::Vec2, geom::Vec2>& pa, const std::pair<geom::Vec2, geom::Vec2>& pb);
@@ -183,6 +228,11 @@ class EncounterDetector {
   void emit(const std::string& a, const std::string& b, const Low& low);
 
   EncounterParams params_;
+  PairSearch search_;
+  double keep_range_;  // F above, m
+  geom::UniformGrid grid_;
+  std::vector<Node*> by_id_;    // every vessel, by Vessel::id (vessels are never removed)
+  std::set<size_t> oversized_;  // ids of vessels whose box spans too many cells
   std::map<std::string, Vessel> vessels_;
   std::map<std::pair<std::string, std::string>, Pair> pairs_;  // key (a, b) with a < b
   std::vector<Event> pending_;

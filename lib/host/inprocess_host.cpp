@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -16,6 +17,14 @@ namespace forehand::host {
 
 namespace {
 constexpr size_t kLogBufferBytes = size_t{1} << 20;
+// All the logs' buffers together stay under this: 1000 vessels' logs would hold 1 GiB of buffers.
+constexpr size_t kAllLogBuffersBytes = size_t{128} << 20;
+constexpr size_t kMinLogBufferBytes = size_t{64} << 10;
+
+// 1 MiB per log up to 128 communities, less beyond (at least 64 KiB, still few large writes).
+size_t log_buffer_bytes(size_t communities) {
+  return std::clamp(kAllLogBuffersBytes / std::max<size_t>(1, communities), kMinLogBufferBytes, kLogBufferBytes);
+}
 }  // namespace
 
 bool parse_bus_kind(const std::string& text, BusKind& out) {
@@ -29,7 +38,9 @@ struct InProcessHost::Community {
   std::string name;
   std::unique_ptr<app::LocalHub> hub;  // BusKind::local
   std::unique_ptr<lcm::LCM> lcm;       // BusKind::memq
-  std::vector<char> log_buffer;  // the log FILE's stdio buffer: declared first, so it outlives the log
+  // The log FILE's stdio buffer, declared first so it outlives the log; not zeroed (no vector),
+  // so a short run's logs touch only the pages they fill.
+  std::unique_ptr<char[]> log_buffer;
   std::unique_ptr<lcm::LogFile> log;
   const clock::SteppedClock* clock = nullptr;
   const EventTap* tap = nullptr;
@@ -141,8 +152,9 @@ void InProcessHost::record_logs(const std::filesystem::path& dir) {
     c->log = std::make_unique<lcm::LogFile>(path, "w");
     if (!c->log->good()) throw std::runtime_error("cannot write log file " + path);
     // Few large writes instead of one per 4 KiB: a long run logs hundreds of megabytes.
-    c->log_buffer.resize(kLogBufferBytes);
-    std::setvbuf(c->log->getFilePtr(), c->log_buffer.data(), _IOFBF, c->log_buffer.size());
+    const size_t buffer_bytes = log_buffer_bytes(communities_.size());
+    c->log_buffer.reset(new char[buffer_bytes]);
+    std::setvbuf(c->log->getFilePtr(), c->log_buffer.get(), _IOFBF, buffer_bytes);
     // lcm::LogFile writes an event in seven fwrite calls; only this thread writes the log, so
     // they need not each take the FILE's lock.
     __fsetlocking(c->log->getFilePtr(), FSETLOCKING_BYCALLER);

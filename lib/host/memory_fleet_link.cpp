@@ -9,11 +9,19 @@ void MemoryFleetLink::send(const app::Envelope& e) {
 
 std::vector<app::Envelope> MemoryFleetLink::receive() {
   std::vector<app::Envelope> out;
-  out.swap(inbox_);
+  out.reserve(inbox_.size());
+  for (auto& e : inbox_) {
+    if (e.use_count() == 1) {
+      out.push_back(std::move(*e));  // the last addressee: no copy
+    } else {
+      out.push_back(*e);
+    }
+  }
+  inbox_.clear();
   return out;
 }
 
-void MemoryFleetLink::deliver(const app::Envelope& e) {
+void MemoryFleetLink::deliver(const std::shared_ptr<app::Envelope>& e) {
   ++received_;
   inbox_.push_back(e);
 }
@@ -24,13 +32,22 @@ std::string MemoryFleetLink::describe() const {
 
 MemoryFleetLink& MemoryFleetHub::connect(const std::string& node) {
   links_.push_back(std::make_unique<MemoryFleetLink>(*this, node));
+  by_node_[node].push_back(links_.back().get());
   return *links_.back();
 }
 
 void MemoryFleetHub::route(const app::Envelope& e) {
-  for (auto& l : links_) {
-    if (l->node() == e.origin) continue;
-    if (e.destination == "all" || e.destination == l->node()) l->deliver(e);
+  const auto shared = std::make_shared<app::Envelope>(e);
+  if (e.destination == "all") {
+    for (auto& l : links_) {
+      if (l->node() != e.origin) l->deliver(shared);
+    }
+    return;
+  }
+  const auto it = by_node_.find(e.destination);
+  if (it == by_node_.end()) return;
+  for (MemoryFleetLink* l : it->second) {
+    if (l->node() != e.origin) l->deliver(shared);
   }
 }
 

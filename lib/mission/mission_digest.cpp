@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <mutex>
 
 namespace forehand::mission {
 
@@ -24,6 +25,20 @@ std::string text_digest(const std::string& text) {
   return out;
 }
 
-std::string mission_digest(const Mission& m) { return text_digest(mission_text(m)); }
+std::string mission_digest(const Mission& m) {
+  // Every vessel's bridge asks for the digest when a host builds it, and emitting the document
+  // costs O(vessels): without this, building a 1000-vessel mission emitted it 1000 times (most
+  // of a short run's CPU). The root is never changed after parse_mission (a batch run parses a
+  // new Mission), so the last root's digest is kept, keyed by node identity (the copy held here
+  // keeps that node alive, so its identity cannot be reused).
+  static std::mutex mutex;
+  static YAML::Node last_root;
+  static std::string last_digest;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (!last_digest.empty() && last_root.is(m.root)) return last_digest;
+  last_digest = text_digest(mission_text(m));
+  last_root.reset(m.root);  // rebinds; operator= would overwrite the previous root's content
+  return last_digest;
+}
 
 }  // namespace forehand::mission

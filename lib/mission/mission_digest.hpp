@@ -18,7 +18,7 @@ std::string mission_text(const Mission& m);
 /// honest copies of a mission apart, it does not defend against forgery.
 std::string text_digest(const std::string& text);
 
-/// text_digest(mission_text(m)).
+/// text_digest(mission_text(m)), computed once per loaded mission (a cache keyed by m.root).
 std::string mission_digest(const Mission& m);
 
 }  // namespace forehand::mission
