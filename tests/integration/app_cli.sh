@@ -12,7 +12,7 @@ for app in sim pid helm; do
 done
 "$BIN/forehand" --help | grep "Examples" > /dev/null || fail "forehand --help"
 for sub in run launch deploy return station allstop status stop encounters colregs replay batch "log info" "log csv" \
-           "log clip" "log grep"; do
+           "log clip" "log grep" mission "mission traffic"; do
   # shellcheck disable=SC2086  # "log info" is a subcommand and its own subcommand
   "$BIN/forehand" $sub --help | grep "Example" > /dev/null || fail "forehand $sub --help has no example"
 done
@@ -21,6 +21,21 @@ echo "not a log" > "$WORK/text.lcmlog"
 set +e; "$BIN/forehand" log info "$WORK/text.lcmlog" > /dev/null 2> "$WORK/err"; rc=$?; set -e
 [ "$rc" = 1 ] || fail "forehand log info on a text file: exit $rc, want 1"
 grep -q "text.lcmlog: not an LCM log" "$WORK/err" || fail "forehand log info on a text file: $(cat "$WORK/err")"
+# The mission generator: the same options write the same file; bad values exit 2 naming the
+# option; a file that cannot be written exits 1.
+"$BIN/forehand" mission traffic --vessels 12 --seed 3 -o "$WORK/t1.yaml" > /dev/null || fail "mission traffic"
+"$BIN/forehand" mission traffic --vessels 12 --seed 3 -o "$WORK/t2.yaml" > /dev/null || fail "mission traffic"
+cmp -s "$WORK/t1.yaml" "$WORK/t2.yaml" || fail "mission traffic: the same seed wrote two different files"
+[ "$(grep -c "^  - name: " "$WORK/t1.yaml")" = 12 ] || fail "mission traffic --vessels 12: not 12 vessels"
+for bad in "--vessels 1" "--vessels 12 --area 100" "--vessels 12 --base-port 65530" "--vessels x"; do
+  # shellcheck disable=SC2086  # each is several words
+  set +e; "$BIN/forehand" mission traffic $bad -o "$WORK/bad.yaml" > /dev/null 2> "$WORK/err"; rc=$?; set -e
+  [ "$rc" = 2 ] || fail "mission traffic $bad: exit $rc, want 2"
+  option=${bad##*--}; option="--${option%% *}"
+  grep -F -- "$option" "$WORK/err" > /dev/null || fail "mission traffic $bad: the error does not name $option: $(cat "$WORK/err")"
+done
+set +e; "$BIN/forehand" mission traffic --vessels 5 -o "$WORK/no/such/dir/t.yaml" > /dev/null 2> "$WORK/err"; rc=$?; set -e
+[ "$rc" = 1 ] || fail "mission traffic into a missing folder: exit $rc, want 1"
 set +e; "$BIN/forehand" 2>/dev/null; rc=$?; set -e
 [ "$rc" = 2 ] || fail "forehand with no subcommand should exit 2, got $rc"
 echo "app_cli: ok"
