@@ -107,9 +107,9 @@ std::vector<size_t> CommsRelay::receivers_in_reach(const Vessel& from, const std
   for (const auto& [name, value] : params_.earange) max_earange = std::max(max_earange, value);
   const double reach = std::max(params_.critical_range, params_.comms_range * factor(params_.stealth, from.first) * max_earange);
   // The exact tests compare rounded ranges with these bounds; the pad keeps a vessel that passes
-  // them by a rounding error inside the searched box.
-  const double r = reach * (1 + 1e-9) + 1e-6;
+  // them by a rounding error (relative to the coordinates' size, too) inside the searched box.
   const geom::Vec2 p = fleet::position(from.second.report);
+  const double r = reach * (1 + 1e-9) + 1e-6 + 1e-12 * (std::abs(p.x()) + std::abs(p.y()));
   const auto cells = grid->cells(p.x() - r, p.y() - r, p.x() + r, p.y() + r);
   if (cells.count() > static_cast<double>(vessels.size())) return everyone();  // cheaper than the cells
   grid->for_each(cells, [&](size_t id) { out.push_back(id); });

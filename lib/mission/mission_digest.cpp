@@ -14,7 +14,9 @@ std::string mission_text(const Mission& m) {
   return e.c_str();
 }
 
-std::string text_digest(const std::string& text) {
+namespace {
+
+std::string fnv1a_hex(const std::string& text) {
   uint64_t h = 14695981039346656037ull;  // FNV-1a 64-bit offset basis and prime
   for (const unsigned char c : text) {
     h ^= c;
@@ -23,6 +25,21 @@ std::string text_digest(const std::string& text) {
   char out[17];
   std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
   return out;
+}
+
+}  // namespace
+
+std::string text_digest(const std::string& text) {
+  // Every vessel's bridge checks the MISSION text that the shoreside sends to all, and that text
+  // is O(vessels) long: 1000 bridges hashed 0.5 GB byte by byte. The same text again costs a
+  // compare (memcmp, an order of magnitude faster) with the last one hashed.
+  static std::mutex mutex;
+  static std::string last_text, last_digest;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (!last_digest.empty() && text == last_text) return last_digest;
+  last_digest = fnv1a_hex(text);
+  last_text = text;
+  return last_digest;
 }
 
 std::string mission_digest(const Mission& m) {
