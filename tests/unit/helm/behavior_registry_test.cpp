@@ -3,6 +3,7 @@
 #include <fhmsg/command_t.hpp>
 #include <fhmsg/desired_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
+#include <fhmsg/nav_t.hpp>
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -12,6 +13,8 @@
 #include "mission/mission.hpp"
 #include "unit/support/bus_watch.hpp"
 #include "vehicles/helm/behaviors/constant_heading.hpp"
+#include "vehicles/helm/behaviors/loiter.hpp"
+#include "vehicles/helm/behaviors/op_region.hpp"
 #include "vehicles/helm/behaviors/registry.hpp"
 #include "vehicles/helm/behaviors/timer.hpp"
 #include "vehicles/helm/helm_app.hpp"
@@ -160,6 +163,164 @@ TEST(BehaviorDuration, EndsABehaviorAfterItsSecondsAndATimerFiresItsOnComplete) 
   EXPECT_EQ(rec.states.back().mode, "ACTIVE:SURVEYING");
   host.run(deployed + 72);
   EXPECT_EQ(rec.states.back().mode, "ACTIVE:RETURNING");
+}
+
+}  // namespace
+}  // namespace forehand::vehicles
+
+namespace forehand::vehicles {
+namespace {
+
+const std::vector<geom::Vec2> kSquare{{0, 0}, {100, 0}, {100, 100}, {0, 100}};  // counter-clockwise
+
+TEST(Loiter, GoesRoundClockwiseOrNotFromTheNearestVertex) {
+  LoiterConfig c;
+  c.common.name = "l";
+  c.polygon = kSquare;
+  LoiterBehavior cw(c);
+  const std::vector<geom::Vec2> want_cw{{0, 100}, {100, 100}, {100, 0}, {0, 0}};
+  EXPECT_EQ(cw.ring(), want_cw);
+  c.clockwise = false;
+  LoiterBehavior ccw(c);
+  EXPECT_EQ(ccw.ring(), kSquare);
+  ivp::Domain domain;
+  HelmContext ctx;
+  ctx.domain = &domain;
+  ctx.pos = {130, 110};  // nearest vertex (100, 100); clockwise the next after it is (100, 0)
+  ASSERT_TRUE(cw.run(ctx));
+  EXPECT_EQ(*cw.goal(), geom::Vec2(100, 100));
+  EXPECT_DOUBLE_EQ(cw.distance_outside({130, 100}), 30.0);
+  EXPECT_DOUBLE_EQ(cw.distance_outside({50, 50}), 0.0);
+}
+
+TEST(Loiter, ANonConvexPolygonIsRefused) {
+  LoiterConfig c;
+  c.common.name = "l";
+  c.polygon = {{0, 0}, {100, 0}, {50, 20}, {100, 100}, {0, 100}};
+  EXPECT_THROW(LoiterBehavior{c}, std::invalid_argument);
+}
+
+TEST(OpRegion, LeavingTheRegionAfterEnteringItIsAnErrorNamingWhereAndHowFar) {
+  OpRegionConfig c;
+  c.common.name = "op";
+  c.polygon = kSquare;
+  c.margin = 5;
+  OpRegionBehavior b(c);
+  ivp::Domain domain;
+  HelmContext ctx;
+  ctx.domain = &domain;
+  ctx.pos = {-50, 50};  // outside, never entered: not enforced yet
+  EXPECT_FALSE(b.run(ctx));
+  EXPECT_TRUE(b.error().empty());
+  ctx.pos = {50, 50};
+  b.run(ctx);
+  ctx.pos = {103, 50};  // within the margin
+  b.run(ctx);
+  EXPECT_TRUE(b.error().empty());
+  ctx.pos = {110, 50};
+  b.run(ctx);
+  EXPECT_EQ(b.error(), "left the operating region at (110.0, 50.0), 10.0 m outside");
+  ctx.pos = {50, 50};  // back inside: the all-stop holds
+  b.run(ctx);
+  EXPECT_FALSE(b.error().empty());
+  b.on_idle();  // all-stopped (the helm leaves the mode), then deployed again
+  b.run(ctx);
+  EXPECT_TRUE(b.error().empty());
+}
+
+TEST(OpRegion, MaxTimeIsAnError) {
+  OpRegionConfig c;
+  c.common.name = "op";
+  c.polygon = kSquare;
+  c.max_time = 30;
+  OpRegionBehavior b(c);
+  ivp::Domain domain;
+  HelmContext ctx;
+  ctx.domain = &domain;
+  ctx.pos = {50, 50};
+  ctx.now = 10;
+  b.run(ctx);
+  ctx.now = 40;
+  b.run(ctx);
+  EXPECT_TRUE(b.error().empty());
+  ctx.now = 40.5;
+  b.run(ctx);
+  EXPECT_EQ(b.error(), "max_time of 30 s exceeded");
+}
+
+// A loiter on the in-process host with the sim and PID: it goes round, stays near the polygon,
+// and the op_region around it all-stops the vessel once a smaller region is left.
+const char* const kLoiter = R"(name: lo
+id: lo
+vessels:
+  - name: henry
+    port: 7601
+    start: {x: -60, y: 50, heading: 90, speed: 0}
+    helm:
+      behaviors:
+        - {type: loiter, name: box, mode: SURVEYING, polygon: [[0, 0], [100, 0], [100, 100], [0, 100]], speed: 2}
+)";
+
+struct Navs {
+  std::vector<fhmsg::nav_t> all;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* m) { all.push_back(*m); }
+};
+
+// henry's apps on a one-community host, deployed at t = 1.
+struct Loitering {
+  mission::Mission m;
+  host::InProcessHost host;
+  HelmApp* helm = nullptr;
+  Desired rec;
+  Navs navs;
+  explicit Loitering(const std::string& yaml) : m(mission::parse_mission(yaml, "lo.yaml")) {
+    const mission::VesselSpec& v = m.vessels[0];
+    host.add_community("henry");
+    host.add_app("henry", SimApp::info().make(m, v));
+    host.add_app("henry", PidApp::info().make(m, v));
+    auto h = HelmApp::info().make(m, v);
+    helm = static_cast<HelmApp*>(h.get());
+    host.add_app("henry", std::move(h));
+    test_support::watch(host.bus("henry"), "HELM_STATE", &Desired::on_state, &rec);
+    test_support::watch(host.bus("henry"), "NAV", &Navs::on, &navs);
+    host.run(1.0);
+    fhmsg::command_t c{};
+    c.mission_id = "lo";
+    c.target = "henry";
+    c.verb = "DEPLOY";
+    host.bus("henry").publish("COMMAND", c);
+    host.drain();
+  }
+};
+
+TEST(Loiter, OnTheHostItLapsThePolygonAndStaysNearIt) {
+  Loitering lo(kLoiter);
+  lo.host.run(500);  // 400 m a lap at 2 m/s, plus the approach
+  EXPECT_GE(lo.rec.states.back().laps, 1);
+  EXPECT_EQ(lo.rec.states.back().allstop, "clear");
+  LoiterConfig c;
+  c.common.name = "l";
+  c.polygon = kSquare;
+  const LoiterBehavior shape(c);
+  double worst = 0;
+  for (const auto& n : lo.navs.all)
+    if (n.utime > 100'000'000) worst = std::max(worst, shape.distance_outside({n.x, n.y}));
+  EXPECT_LT(worst, 10.0) << worst;  // the turns at the corners overshoot by about 7 m
+  app::Report r;
+  lo.helm->report(r);
+  bool loitering = false;
+  for (const auto& l : r.lines) loitering = loitering || l.find("[loiter] loitering, clockwise") != std::string::npos;
+  EXPECT_TRUE(loitering);
+}
+
+TEST(OpRegion, OnTheHostLeavingItAllStopsTheVesselWithTheReason) {
+  const std::string yaml = std::string(kLoiter) +
+                           "        - {type: op_region, name: guard, polygon: [[-100, -100], [50, -100], [50, 200], [-100, 200]]}\n";
+  Loitering lo(yaml);
+  lo.host.run(300);
+  const auto& s = lo.rec.states.back();
+  EXPECT_EQ(s.allstop.rfind("BehaviorError: guard: left the operating region at (", 0), 0u) << s.allstop;
+  EXPECT_EQ(s.desired_speed, 0);
 }
 
 }  // namespace

@@ -5,7 +5,8 @@ namespace forehand::vehicles {
 const std::vector<const BehaviorKind*>& behavior_kinds() {
   static const std::vector<const BehaviorKind*> kinds{&waypoint_kind(),    &return_kind(),           &station_keep_kind(),
                                                       &density_count_kind(), &avd_colregs_kind(),    &constant_heading_kind(),
-                                                      &constant_speed_kind(), &timer_kind()};
+                                                      &constant_speed_kind(), &timer_kind(),           &loiter_kind(),
+                                                      &op_region_kind()};
   return kinds;
 }
 

@@ -70,5 +70,7 @@ const BehaviorKind& avd_colregs_kind();
 const BehaviorKind& constant_heading_kind();
 const BehaviorKind& constant_speed_kind();
 const BehaviorKind& timer_kind();
+const BehaviorKind& loiter_kind();
+const BehaviorKind& op_region_kind();
 
 }  // namespace forehand::vehicles
