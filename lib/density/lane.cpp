@@ -51,6 +51,15 @@ bool ConvexPolygon::contains(const geom::Vec2& p) const {
   return true;
 }
 
+double ConvexPolygon::distance_outside(const geom::Vec2& p) const {
+  if (contains(p)) return 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < ccw_.size(); ++i) {
+    best = std::min(best, geom::distance(p, geom::closest_point_on_segment(ccw_[i], ccw_[(i + 1) % ccw_.size()], p)));
+  }
+  return best;
+}
+
 std::optional<double> ConvexPolygon::ray_distance(const geom::Vec2& p, const geom::Vec2& dir) const {
   // Cyrus-Beck: the ray p + s dir (s >= 0) against every edge's inner half-plane.
   double s_in = 0, s_out = std::numeric_limits<double>::infinity();

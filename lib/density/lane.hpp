@@ -20,6 +20,8 @@ class ConvexPolygon {
   const std::vector<geom::Vec2>& vertices() const { return given_; }
   /// Inside or on the boundary.
   bool contains(const geom::Vec2& p) const;
+  /// Distance from p to the polygon: 0 inside or on the boundary.
+  double distance_outside(const geom::Vec2& p) const;
   /// Distance along the ray from `p` in unit direction `dir` to the polygon's boundary where the
   /// ray enters it; 0 when p is inside; nullopt when the ray misses the polygon.
   std::optional<double> ray_distance(const geom::Vec2& p, const geom::Vec2& dir) const;

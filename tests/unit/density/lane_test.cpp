@@ -66,5 +66,14 @@ TEST(DensityLane, RayDistanceToTheEdge) {
   EXPECT_NEAR(*lane.ray_distance({60, 100}, {0, -1}), 10, 1e-9);
 }
 
+TEST(DensityLane, DistanceOutsideIsZeroInsideAndToTheNearestEdgeOrCorner) {
+  const ConvexPolygon square({{0, 0}, {0, 100}, {100, 100}, {100, 0}});  // clockwise given
+  EXPECT_DOUBLE_EQ(square.distance_outside({50, 50}), 0);
+  EXPECT_DOUBLE_EQ(square.distance_outside({100, 50}), 0);   // on an edge
+  EXPECT_DOUBLE_EQ(square.distance_outside({130, 50}), 30);  // beside an edge
+  EXPECT_DOUBLE_EQ(square.distance_outside({103, 104}), 5);  // beyond a corner: 3-4-5
+  EXPECT_DOUBLE_EQ(square.distance_outside({-6, -8}), 10);
+}
+
 }  // namespace
 }  // namespace forehand::density

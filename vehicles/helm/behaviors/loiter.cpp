@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <limits>
 #include <stdexcept>
 
 #include "density/lane.hpp"
@@ -26,22 +25,14 @@ double signed_area2(const std::vector<geom::Vec2>& p) {
 
 }  // namespace
 
-LoiterBehavior::LoiterBehavior(LoiterConfig config) : Behavior(config.common), config_(std::move(config)) {
-  const density::ConvexPolygon checked(config_.polygon);  // throws when not convex
+LoiterBehavior::LoiterBehavior(LoiterConfig config)
+    : Behavior(config.common), config_(std::move(config)), region_(config_.polygon) /* throws when not convex */ {
   ring_ = config_.polygon;
   const bool ccw = signed_area2(ring_) > 0;
   if (ccw == config_.clockwise) std::reverse(ring_.begin(), ring_.end());
 }
 
-double LoiterBehavior::distance_outside(const geom::Vec2& p) const {
-  if (density::ConvexPolygon(ring_).contains(p)) return 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < ring_.size(); ++i) {
-    const geom::Vec2 q = geom::closest_point_on_segment(ring_[i], ring_[(i + 1) % ring_.size()], p);
-    best = std::min(best, geom::distance(p, q));
-  }
-  return best;
-}
+double LoiterBehavior::distance_outside(const geom::Vec2& p) const { return region_.distance_outside(p); }
 
 void LoiterBehavior::acquire(const geom::Vec2& pos) {
   entry_ = 0;

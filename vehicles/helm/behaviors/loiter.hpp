@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "density/lane.hpp"
 #include "vehicles/helm/behaviors/behavior.hpp"
 #include "waypoint/waypoint_engine.hpp"
 
@@ -55,6 +56,7 @@ class LoiterBehavior : public Behavior {
   void acquire(const geom::Vec2& pos);
 
   LoiterConfig config_;
+  density::ConvexPolygon region_;
   std::vector<geom::Vec2> ring_;
   std::unique_ptr<waypoint::WaypointEngine> engine_;
   size_t entry_ = 0;  // ring index the engine's route starts at

@@ -1,30 +1,21 @@
 #include "vehicles/helm/behaviors/op_region.hpp"
 
 #include <cstdio>
-#include <limits>
 
 #include "density/lane.hpp"
 #include "vehicles/helm/behaviors/registry.hpp"
 
 namespace forehand::vehicles {
 
-OpRegionBehavior::OpRegionBehavior(OpRegionConfig config) : Behavior(config.common), config_(std::move(config)) {
-  const density::ConvexPolygon checked(config_.polygon);  // throws when not convex
+OpRegionBehavior::OpRegionBehavior(OpRegionConfig config)
+    : Behavior(config.common), config_(std::move(config)), region_(config_.polygon) /* throws when not convex */ {
   entered_ = !config_.trigger_on_entry;
 }
 
 std::optional<ivp::Function> OpRegionBehavior::run(const HelmContext& ctx) {
   if (!error_.empty()) return std::nullopt;  // breached: the all-stop holds
   if (started_ < 0) started_ = ctx.now;
-  const density::ConvexPolygon region(config_.polygon);
-  outside_ = 0;
-  if (!region.contains(ctx.pos)) {
-    outside_ = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < config_.polygon.size(); ++i) {
-      const auto q = geom::closest_point_on_segment(config_.polygon[i], config_.polygon[(i + 1) % config_.polygon.size()], ctx.pos);
-      outside_ = std::min(outside_, geom::distance(ctx.pos, q));
-    }
-  }
+  outside_ = region_.distance_outside(ctx.pos);
   if (outside_ == 0) entered_ = true;
   char buf[200];
   if (entered_ && outside_ > config_.margin) {

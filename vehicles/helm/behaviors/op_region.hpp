@@ -4,6 +4,7 @@
 // seconds, is an all-stop with the reason in the helm's status (BehaviorError: ...); it holds,
 // as MOOS's OpRegion does, until the vessel is all-stopped and deployed again.
 
+#include "density/lane.hpp"
 #include "vehicles/helm/behaviors/behavior.hpp"
 
 namespace forehand::vehicles {
@@ -38,6 +39,7 @@ class OpRegionBehavior : public Behavior {
 
  private:
   OpRegionConfig config_;
+  density::ConvexPolygon region_;
   double started_ = -1;
   bool entered_ = false;
   double outside_ = 0;
