@@ -4,6 +4,7 @@
 #include "shoreside/bridge/shore_bridge_app.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
 #include "shoreside/comms/comms_app.hpp"
+#include "shoreside/script/script_app.hpp"
 #include "shoreside/viewer/viewer_app.hpp"
 
 namespace forehand::shoreside {
@@ -27,10 +28,17 @@ void validate_shoreside(const mission::Mission& m) {
   const mission::VesselSpec spec = mission::shoreside_spec(m);
   for (const auto* info : shoreside_apps()) info->make(m, spec);
   viewer_settings(m);
+  read_script(m);
+}
+
+std::vector<const app::AppInfo*> mission_shoreside_apps(const mission::Mission& m) {
+  std::vector<const app::AppInfo*> apps = shoreside_apps();
+  if (!read_script(m).empty()) apps.push_back(&ScriptApp::info());
+  return apps;
 }
 
 std::vector<const app::AppInfo*> launched_shoreside_apps(const mission::Mission& m) {
-  std::vector<const app::AppInfo*> apps = shoreside_apps();
+  std::vector<const app::AppInfo*> apps = mission_shoreside_apps(m);
   if (viewer_settings(m).present) apps.push_back(&ViewerApp::info());
   return apps;
 }

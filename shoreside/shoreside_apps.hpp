@@ -9,7 +9,11 @@ namespace forehand::shoreside {
 /// The apps of the shoreside process group, in the in-process host's iteration order.
 const std::vector<const app::AppInfo*>& shoreside_apps();
 
-/// The shoreside apps `forehand launch` starts for `m`: shoreside_apps(), and the viewer when
+/// The shoreside apps both hosts run for `m`: shoreside_apps(), and the script app when the
+/// mission has a script: list (the same on both hosts, so a scripted mission runs alike).
+std::vector<const app::AppInfo*> mission_shoreside_apps(const mission::Mission& m);
+
+/// The shoreside apps `forehand launch` starts for `m`: mission_shoreside_apps(), and the viewer when
 /// the mission has a shoreside.viewer block (a page to watch is a launch's business; batches and
 /// the in-process host run without it).
 std::vector<const app::AppInfo*> launched_shoreside_apps(const mission::Mission& m);

@@ -79,6 +79,7 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
   }
   const YAML::Node vessels = top.child("vessels");
   top.child("shoreside");  // claimed here, read by the shoreside apps
+  top.child("script");     // claimed here, read by the script app (shoreside/script)
   top.finish();
   if (!vessels || !vessels.IsSequence() || vessels.size() == 0) {
     top.fail(vessels, "vessels", "a mission needs at least one vessel", "a list of vessel mappings");

@@ -1,7 +1,5 @@
 #include "shoreside/viewer/viewer_app.hpp"
 
-#include <fhmsg/command_t.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -20,9 +18,10 @@ using nlohmann::json;
 constexpr const char* kSender = "forehand-viewer";
 
 // Resend until acknowledged, as the CLI does (a vessel still starting, a DDS link still
-// discovering, is deaf): every half wall second, for three.
-constexpr double kResendWallS = 0.5;
-constexpr double kGiveUpWallS = 3.0;
+// discovering, is deaf): every half wall second, for three; frames come at frame_rate a wall second.
+CommandSender::Timing command_timing(double frame_rate) {
+  return {std::max(1, static_cast<int>(std::ceil(0.5 * frame_rate))), static_cast<int>(std::ceil(3.0 * frame_rate))};
+}
 
 Frame frame_of(const json& j) {
   return std::make_shared<const std::string>(j.dump(-1, ' ', false, json::error_handler_t::replace));
@@ -59,7 +58,12 @@ PictureMission picture_mission(const mission::Mission& m) {
 }
 
 ViewerApp::ViewerApp(ViewerConfig config, PictureMission mission, std::string token)
-    : App("shoreside"), config_(config), picture_(config, mission), mission_id_(mission.id), token_(std::move(token)) {}
+    : App("shoreside"),
+      config_(config),
+      picture_(config, mission),
+      mission_id_(mission.id),
+      token_(std::move(token)),
+      commands_(mission.id, kSender, command_timing(config.frame_rate)) {}
 
 void ViewerApp::on_attach(app::Bus& bus) {
   bus.subscribe<fhmsg::node_report_t>("NODE_REPORT", [this](const fhmsg::node_report_t& r) { picture_.add_report(r); });
@@ -71,17 +75,7 @@ void ViewerApp::on_attach(app::Bus& bus) {
   bus.subscribe<fhmsg::command_ack_t>("COMMAND_ACK", [this](const fhmsg::command_ack_t& a) {
     if (a.mission_id != mission_id_) return;
     picture_.add_ack(a);
-    if (a.sender != kSender) return;
-    auto it = pending_.find(a.sequence);
-    if (it == pending_.end()) return;
-    auto& list = it->second;
-    for (size_t i = 0; i < list.size(); ++i) {
-      if (list[i].target != a.vessel) continue;
-      ++acks_;
-      list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
-      break;
-    }
-    if (list.empty()) pending_.erase(it);
+    commands_.on_ack(a);
   });
 }
 
@@ -107,7 +101,9 @@ void ViewerApp::iterate(double now) {
   if (link_) {
     for (const auto& f : link_->take_frames()) handle(f, now);
   }
-  resend_pending(now);
+  for (const auto& u : commands_.tick(bus(), now)) {
+    picture_.add_note(now, u.verb + " to " + u.target + ": no acknowledgement within 3 s", true);
+  }
   // Appcasts are the bulk of a frame and change about once a mission second per app: about
   // once a wall second is enough for a reader.
   const int64_t per_second = std::max<int64_t>(1, std::llround(config_.frame_rate));
@@ -143,57 +139,11 @@ void ViewerApp::handle(const ClientFrame& f, double now) {
 }
 
 void ViewerApp::send_command(const PageRequest& r, uint64_t client, double now) {
-  // Unique across viewer restarts within a run: mission time in ms, then a counter.
-  const int64_t sequence = clock::to_utime(now) / 1000 * 1000 + (next_sequence_++ % 1000);
-  const int give_up = static_cast<int>(std::ceil(kGiveUpWallS * config_.frame_rate));
-  const int resend = std::max(1, static_cast<int>(std::ceil(kResendWallS * config_.frame_rate)));
-  std::vector<std::string> targets;
-  if (r.vessel == "all") {
-    targets = picture_.vessel_names();
-  } else {
-    targets = {r.vessel};
-  }
-  auto& list = pending_[sequence];
-  for (const auto& t : targets) {
-    list.push_back({r.verb, t, client, r.id, give_up, resend});
-    publish_command(sequence, list.back(), now);
-  }
-  commands_sent_ += static_cast<int64_t>(targets.size());
-  std::string text = r.verb + " sent to " + r.vessel;
+  const std::vector<std::string> targets = r.vessel == "all" ? picture_.vessel_names() : std::vector<std::string>{r.vessel};
+  const int64_t sequence = commands_.send(bus(), now, r.verb, targets, client);
+  const std::string text = r.verb + " sent to " + r.vessel;
   picture_.add_note(now, text, false);
   reply(client, {{"type", "reply"}, {"id", r.id}, {"ok", true}, {"sequence", sequence}, {"text", text}});
-}
-
-void ViewerApp::publish_command(int64_t sequence, const Pending& p, double now) {
-  fhmsg::command_t c;
-  c.utime = clock::to_utime(now);
-  c.mission_id = mission_id_;
-  c.target = p.target;
-  c.verb = p.verb;
-  c.sequence = sequence;
-  c.sender = kSender;
-  bus().publish("COMMAND", c);
-}
-
-void ViewerApp::resend_pending(double now) {
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    auto& list = it->second;
-    for (size_t i = 0; i < list.size();) {
-      Pending& p = list[i];
-      if (--p.frames_left <= 0) {
-        ++timeouts_;
-        picture_.add_note(now, p.verb + " to " + p.target + ": no acknowledgement within 3 s", true);
-        list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
-        continue;
-      }
-      if (--p.resend_in <= 0) {
-        publish_command(it->first, p, now);
-        p.resend_in = std::max(1, static_cast<int>(std::ceil(kResendWallS * config_.frame_rate)));
-      }
-      ++i;
-    }
-    it = list.empty() ? pending_.erase(it) : std::next(it);
-  }
 }
 
 void ViewerApp::publish_point(const PageRequest& r, double now) {
@@ -237,7 +187,8 @@ void ViewerApp::report(app::Report& out) const {
   os << "vessels: " << picture_.vessel_count() << ", reports: " << picture_.reports();
   out.lines.push_back(os.str());
   os.str("");
-  os << "commands: " << commands_sent_ << " sent, " << acks_ << " acknowledged, " << timeouts_ << " unanswered";
+  os << "commands: " << commands_.sent() << " sent, " << commands_.acknowledged() << " acknowledged, " << commands_.unanswered()
+     << " unanswered";
   out.lines.push_back(os.str());
   if (picture_.rejected_reports()) out.warnings.push_back(std::to_string(picture_.rejected_reports()) + " node report(s) with a non-finite pose ignored");
   int64_t refused = 0;

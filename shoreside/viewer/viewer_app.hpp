@@ -10,6 +10,7 @@
 #include <set>
 
 #include "app/app.hpp"
+#include "shoreside/command_sender.hpp"
 #include "shoreside/viewer/fleet_picture.hpp"
 #include "shoreside/viewer/page_requests.hpp"
 #include "shoreside/viewer/viewer_config.hpp"
@@ -44,18 +45,10 @@ class ViewerApp : public app::App {
   void on_attach(app::Bus& bus) override;
 
  private:
-  struct Pending {  // a command sent to one vessel, not yet acknowledged
-    std::string verb, target;
-    uint64_t client;
-    int64_t request_id;
-    int frames_left, resend_in;
-  };
   void handle(const ClientFrame& f, double now);
   void send_command(const PageRequest& r, uint64_t client, double now);
-  void publish_command(int64_t sequence, const Pending& p, double now);
   void publish_point(const PageRequest& r, double now);
   void reply(uint64_t client, nlohmann::json j);
-  void resend_pending(double now);
 
   ViewerConfig config_;
   FleetPicture picture_;
@@ -64,11 +57,10 @@ class ViewerApp : public app::App {
   ViewerLink* link_ = nullptr;
   double warp_ = 1;
   int64_t frames_ = 0;
-  int64_t next_sequence_ = 1;
-  std::map<int64_t, std::vector<Pending>> pending_;  // by sequence
+  CommandSender commands_;
   std::map<std::string, int64_t> refused_;           // page frames refused, by category
   std::string last_refusal_;
-  int64_t commands_sent_ = 0, acks_ = 0, timeouts_ = 0, snapshots_ = 0;
+  int64_t snapshots_ = 0;
 };
 
 /// A new token for a launch's pages: 128 bits from the kernel's entropy, as hex.

@@ -16,7 +16,7 @@ void add_mission_apps(host::InProcessHost& h, const mission::Mission& m) {
   h.set_mission_identity(m.id, mission::mission_digest(m));
   h.add_community("shoreside");
   const mission::VesselSpec shore = mission::shoreside_spec(m);
-  for (const auto* info : shoreside::shoreside_apps()) h.add_app("shoreside", info->make(m, shore));
+  for (const auto* info : shoreside::mission_shoreside_apps(m)) h.add_app("shoreside", info->make(m, shore));
   for (const auto& v : m.vessels) {
     h.add_community(v.name);
     for (const auto* info : vehicles::vessel_apps(m, v)) h.add_app(v.name, info->make(m, v));
