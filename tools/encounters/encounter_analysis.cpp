@@ -48,22 +48,33 @@ void analyse_one(const std::string& input, const Options& o, Analysis& out) {
     return;
   }
   std::unique_ptr<EventCollector> collector;
-  RecomputedEvents* recomputed = nullptr;
-  if (o.ranges) {
+  bool recomputed = false;
+  std::string recomputed_note;
+  if (o.ranges || o.semantics == Semantics::moos) {
     const auto mission = mission_of(in, o);
     try {
-      auto r = std::make_unique<RecomputedEvents>(recompute_params(mission, *o.ranges));
-      recomputed = r.get();
-      collector = std::move(r);
+      if (o.semantics == Semantics::moos) {
+        const auto [params, period] = moos_params(mission, o.ranges);
+        collector = std::make_unique<MoosRecomputedEvents>(params, period);
+        std::ostringstream os;
+        os << " with uFldCollisionDetect's sampled ranges (rounds every " << period << " s): " << describe(params);
+        recomputed_note = os.str();
+      } else {
+        auto r = std::make_unique<RecomputedEvents>(recompute_params(mission, *o.ranges));
+        recomputed_note = ": " + describe(r->params());
+        collector = std::move(r);
+      }
     } catch (const std::exception& e) {  // mission::ConfigError or std::invalid_argument
       out.errors.push_back(input + ": " + e.what());
       return;
     }
+    recomputed = true;
     if (!mission) {
       out.warnings.push_back(input + ": no mission file (" +
                              (std::filesystem::is_directory(in) ? std::string("no mission.yaml in the run directory")
                                                                 : std::string("give --mission")) +
-                             "), so no ignore groups and the default swing_range and max_gap");
+                             "), so no ignore groups and the default " +
+                             (o.ranges ? std::string("swing_range and max_gap") : std::string("ranges, swing_range and rate")));
     }
   } else {
     collector = std::make_unique<LoggedEvents>();
@@ -71,6 +82,7 @@ void analyse_one(const std::string& input, const Options& o, Analysis& out) {
 
   logs::LogReader log(log_path);
   while (const lcm::LogEvent* ev = log.next()) collector->add(*ev);
+  collector->finish();
   if (!log.readable()) {  // missing, or not an LCM log from its first byte
     out.errors.push_back(log.unreadable_reason());
     return;
@@ -85,8 +97,7 @@ void analyse_one(const std::string& input, const Options& o, Analysis& out) {
                            names(collector->vessels()) + ")");
   }
   if (recomputed) {
-    out.notes.push_back("Recomputed from " + std::to_string(recomputed->reports()) + " node reports: " +
-                        describe(recomputed->params()));
+    out.notes.push_back("Recomputed from " + std::to_string(collector->reports()) + " node reports" + recomputed_note);
   }
   collector->set_ownship(o.ownship);
   for (auto& e : collector->events()) {
@@ -111,6 +122,19 @@ encounter::EncounterParams recompute_params(const std::optional<std::filesystem:
   p.collision_range = r.collision;
   encounter::validate(p);
   return p;
+}
+
+std::pair<encounter::EncounterParams, double> moos_params(const std::optional<std::filesystem::path>& mission,
+                                                          const std::optional<Ranges>& r) {
+  shoreside::CollisionsConfig c;
+  if (mission) c = shoreside::collisions_config(mission::load_mission(mission->string()));
+  if (r) {
+    c.params.encounter_range = r->encounter;
+    c.params.near_miss_range = r->near_miss;
+    c.params.collision_range = r->collision;
+  }
+  encounter::validate(c.params);
+  return {c.params, 1.0 / c.rate};
 }
 
 Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {

@@ -16,9 +16,15 @@ struct Ranges {
   double encounter = 0, near_miss = 0, collision = 0;
 };
 
+/// How passes are counted: `cpa` is Forehand's EncounterDetector (true CPA between reports, the
+/// shoreside's own events), `moos` is uFldCollisionDetect's (sampled ranges at report times,
+/// encounter::MoosCollisionDetect), always recomputed from the logged node reports.
+enum class Semantics { cpa, moos };
+
 struct Options {
   std::string ownship;                         // empty: every pair
   std::optional<Ranges> ranges;                // set: recompute from the logged node reports
+  Semantics semantics = Semantics::cpa;
   std::optional<std::filesystem::path> mission;  // plain LOG inputs: the mission whose shoreside
                                                // collisions block (groups, hysteresis) to use
 };
@@ -41,6 +47,12 @@ std::filesystem::path shoreside_log_of(const std::filesystem::path& input);
 /// defaults without a mission) with the ranges replaced. Throws mission::ConfigError for a bad
 /// mission file and std::invalid_argument for ranges out of order.
 encounter::EncounterParams recompute_params(const std::optional<std::filesystem::path>& mission, const Ranges& r);
+
+/// The detector parameters and round period (1 / the collisions app's rate, s) of a MOOS
+/// recomputation: the mission's shoreside collisions block (or the defaults without a mission),
+/// with the ranges replaced when given. Throws as recompute_params.
+std::pair<encounter::EncounterParams, double> moos_params(const std::optional<std::filesystem::path>& mission,
+                                                          const std::optional<Ranges>& r);
 
 /// Reads every input (RUN_DIR or LOG). Never throws for bad input: it lands in errors/warnings.
 Analysis analyse(const std::vector<std::string>& inputs, const Options& o);

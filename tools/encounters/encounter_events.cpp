@@ -73,6 +73,45 @@ void RecomputedEvents::add(const lcm::LogEvent& ev) {
   }
 }
 
+MoosRecomputedEvents::MoosRecomputedEvents(encounter::EncounterParams params, double round_period)
+    : detector_(std::move(params)), period_us_(clock::to_utime(round_period)) {
+  if (!(round_period > 0) || period_us_ <= 0) {
+    throw std::invalid_argument("round_period must be > 0 s (the collisions app's 1 / rate), got " + std::to_string(round_period));
+  }
+}
+
+void MoosRecomputedEvents::close_round() {
+  if (round_ < 0) return;
+  const int64_t now = round_ * period_us_;
+  detector_.examine(seconds(now));
+  for (const auto& e : detector_.take_events()) {
+    keep({seconds(now), e.a, e.b, e.cpa, encounter::to_string(e.event_class), e.x, e.y});
+  }
+  round_ = -1;
+}
+
+void MoosRecomputedEvents::add(const lcm::LogEvent& ev) {
+  if (ev.channel != "NODE_REPORT") return;
+  fhmsg::node_report_t r;
+  if (!logs::decode_event(ev, r)) {
+    ++bad_;
+    return;
+  }
+  const int64_t round = r.utime >= 0 ? r.utime / period_us_ + 1 : 0;
+  if (round_ >= 0 && round != round_) close_round();
+  try {
+    detector_.add(shoreside::to_fleet_report(r));
+  } catch (const std::invalid_argument&) {
+    ++bad_;
+    return;
+  }
+  ++reports_;
+  vessels_.insert(r.name);
+  round_ = round;
+}
+
+void MoosRecomputedEvents::finish() { close_round(); }
+
 Figures tally(const std::vector<EventRow>& events) {
   Figures f;
   double enc_sum = 0, near_sum = 0, coll_sum = 0;

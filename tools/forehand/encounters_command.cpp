@@ -19,6 +19,7 @@ struct EncountersArgs {
   std::string ownship;
   std::optional<double> encounter_range, near_miss_range, collision_range;
   std::string mission;
+  std::string semantics = "cpa";
   bool terse = false, json = false, csv = false;
 };
 
@@ -54,6 +55,11 @@ int encounters(const EncountersArgs& a) {
     std::cerr << "forehand encounters: " << error << "\n";
     return kEncountersUnreadable;
   }
+  o.semantics = a.semantics == "moos" ? tools::encounters::Semantics::moos : tools::encounters::Semantics::cpa;
+  if (!a.mission.empty() && !o.ranges && o.semantics == tools::encounters::Semantics::cpa) {
+    std::cerr << "forehand encounters: --mission is used only by a recomputation: give the three ranges or --semantics moos\n";
+    return kEncountersUnreadable;
+  }
   if (!a.mission.empty()) o.mission = a.mission;
   const auto analysis = tools::encounters::analyse(a.inputs, o);
   print_problems("encounters", analysis.errors, analysis.warnings);
@@ -76,7 +82,13 @@ void add_encounters(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand("encounters", "encounter / near-miss / collision report of runs (like alogcd)");
   sub->add_option("inputs", a->inputs, "run directories (their logs/shoreside.lcmlog) or shoreside LCM log files")->required();
   sub->add_option("--ownship", a->ownship, "count only the pairs with this vessel");
-  auto* enc = sub->add_option("--encounter-range", a->encounter_range,
+  sub->add_option("--semantics", a->semantics,
+                  "how passes are counted: cpa (Forehand: the true CPA between reports; without ranges the logged "
+                  "events) or moos (uFldCollisionDetect: the smallest sampled range at report times, recomputed from "
+                  "the logged node reports with the mission's ranges, or the ones given)")
+      ->check(CLI::IsMember({"cpa", "moos"}))
+      ->default_str("cpa");
+  sub->add_option("--encounter-range", a->encounter_range,
                               "recompute from the logged node reports: a pass within this is an encounter, m")
                   ->check(host::number_in(mission::Limits::at_least(0)));
   sub->add_option("--near-miss-range", a->near_miss_range, "... a near miss, m (with --encounter-range)")->check(host::number_in(mission::Limits::at_least(0)));
@@ -84,7 +96,6 @@ void add_encounters(CLI::App& app, int& exit_code) {
   sub->add_option("--mission", a->mission,
                   "for LOG inputs: the mission whose shoreside.collisions ignore_groups, swing_range and max_gap a "
                   "recomputation uses (a RUN_DIR uses its own mission.yaml)")
-      ->needs(enc)
       ->check(CLI::ExistingFile);
   auto* terse = sub->add_flag("-t,--terse", a->terse, "one line: encounters/near misses/collisions");
   auto* json = sub->add_flag("--json", a->json, "JSON: figures, every event, warnings");
@@ -95,6 +106,8 @@ void add_encounters(CLI::App& app, int& exit_code) {
       "Without ranges it tallies the ENCOUNTER events the shoreside logged. With all three ranges it\n"
       "recomputes the events from the logged NODE_REPORTs with the shoreside's own detector, pairing and\n"
       "ignore groups (from the run's mission.yaml), so the run's own ranges reproduce the logged tally.\n"
+      "--semantics moos counts as MOOS's uFldCollisionDetect does (sampled ranges once per round, its\n"
+      "ignore range, its running minimum and maximum), so figures compare with results from MOOS runs.\n"
       "Encounters counts every event; Near Misses counts near misses and collisions (as alogcd). A\n"
       "truncated or corrupt log gives a warning naming where the damage starts, and the result of\n"
       "everything before it.\n"
@@ -102,6 +115,7 @@ void add_encounters(CLI::App& app, int& exit_code) {
       "  forehand encounters runs/b6                         # the logged tally of a run\n"
       "  forehand encounters runs/b6 --ownship nelson --encounter-range 50 --near-miss-range 10 --collision-range 3\n"
       "  forehand encounters runs/*/logs/shoreside.lcmlog --terse\n"
+      "  forehand encounters runs/b6 --semantics moos --ownship nelson   # as uFldCollisionDetect would count\n"
       "Output (non-terse):\n"
       "  Encounters:  12  (avg 41.27 m)\n"
       "  Near Misses: 3  (avg 9.80 m)\n"

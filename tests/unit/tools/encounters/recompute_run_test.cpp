@@ -69,6 +69,27 @@ TEST_F(EncountersOfARun, RecomputingWithTheRunsOwnRangesReproducesTheLoggedTally
   EXPECT_EQ((*summary_)["encounters"], figures_json(logged_->events));
 }
 
+// MOOS counting of the same run: summary.json's "encounters_moos" (tallied live as the logs were
+// written) is the recomputation from the logs, event for event. The sampled CPA of a pass is
+// never smaller than its true CPA, and MOOS misses the first pass of every pair (its running
+// maximum starts at 0), so every MOOS event has a CPA event of the same pair no farther off.
+TEST_F(EncountersOfARun, MoosSemanticsLiveAndFromTheLogsAgree) {
+  Options o;
+  o.semantics = Semantics::moos;
+  const Analysis moos = analyse({dir_->root.string()}, o);
+  ASSERT_TRUE(moos.errors.empty());
+  EXPECT_TRUE(moos.warnings.empty());
+  ASSERT_EQ(moos.notes.size(), 1u);
+  EXPECT_NE(moos.notes[0].find("rounds every 0.25 s"), std::string::npos) << moos.notes[0];
+  EXPECT_EQ((*summary_)["encounters_moos"], figures_json(moos.events));
+  EXPECT_LE(moos.events.size(), logged_->events.size());
+  for (const auto& m : moos.events) {
+    bool matched = false;
+    for (const auto& c : logged_->events) matched = matched || (c.a == m.a && c.b == m.b && c.cpa_m <= m.cpa_m + 1e-9);
+    EXPECT_TRUE(matched) << m.a << "/" << m.b << " at " << m.t << " cpa " << m.cpa_m;
+  }
+}
+
 // The passes do not depend on encounter_range, only which of them are events: smaller ranges give
 // exactly the logged events within them, reclassified.
 TEST_F(EncountersOfARun, SmallerRangesGiveTheLoggedPassesWithinThem) {
