@@ -51,8 +51,8 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
 }
 
 // In the child: one run, start to row. Never returns.
-[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, pid_t parent, bool drop_logs, host::BusKind bus,
-                            double* sim_time) {
+[[noreturn]] void run_child(const PlannedRun& r, const fs::path& dir, const std::string& ownship, const std::vector<geom::Vec2>& lane,
+                            pid_t parent, bool drop_logs, host::BusKind bus, double* sim_time) {
   // A run dies with the batch, so a resumed batch never races an orphan for the same directory.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(1);
@@ -69,6 +69,8 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     InProcessOptions o;
     o.progress = false;
     o.bus = bus;
+    o.lane_vessel = ownship;
+    o.lane = lane;
     o.appcast_period = 30;  // app status every 30 mission s: nobody watches a batch run; the rates in summary.json stay
     const auto s = run_inprocess(r.mission, d, o, [sim_time](double t) {
       std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed);
@@ -153,9 +155,11 @@ void write_outputs(const fs::path& out, const Experiment& e, const std::vector<n
   write_file_atomically(out / "runs.json", nlohmann::json(rows).dump(1) + "\n");
   write_file_atomically(out / "summary.json", summary.dump(1) + "\n");
   write_file_atomically(out / "summary.md", summary_markdown(summary, header));
-  std::vector<PlotGroup> enc, cpa;
+  std::vector<PlotGroup> enc, cpa, per_transit, moos;
   for (const auto& g : e.groups) {
     enc.push_back({g.name, metric_values(rows, g.name, "encounters")});
+    per_transit.push_back({g.name, metric_values(rows, g.name, "encounters_per_transit")});
+    moos.push_back({g.name, metric_values(rows, g.name, "moos_encounters")});
     PlotGroup c{g.name, {}};
     for (const auto& r : rows)
       if (r["group"] == g.name)
@@ -164,6 +168,10 @@ void write_outputs(const fs::path& out, const Experiment& e, const std::vector<n
   }
   write_file_atomically(out / "encounters.svg", box_strip_svg(e.name + ": encounters per run", "encounters", enc));
   write_file_atomically(out / "encounter_cpa.svg", box_strip_svg(e.name + ": CPA of every encounter", "CPA (m)", cpa));
+  write_file_atomically(out / "encounters_per_transit.svg",
+                        box_strip_svg(e.name + ": encounters per lane transit", "encounters / transit", per_transit));
+  write_file_atomically(out / "encounters_moos.svg",
+                        box_strip_svg(e.name + ": encounters per run, MOOS counting", "encounters", moos));
 }
 
 }  // namespace
@@ -171,6 +179,7 @@ void write_outputs(const fs::path& out, const Experiment& e, const std::vector<n
 int run_batch(const Experiment& e, const BatchOptions& opt) {
   const auto plan = plan_runs(e, opt.runs);
   const std::string ownship = ownship_of(e, plan.front().mission);
+  const std::vector<geom::Vec2> lane = lane_of(e, ownship);
   const fs::path out = opt.out.empty() ? fs::path("batches") / e.name : fs::path(opt.out);
   check_out_dir(out, e);
 
@@ -215,7 +224,7 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
       const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error("cannot fork a run: " + std::string(std::strerror(errno)));
-      if (pid == 0) run_child(plan[i], dir, ownship, parent, opt.drop_logs, opt.bus, &sim_time[i]);
+      if (pid == 0) run_child(plan[i], dir, ownship, lane, parent, opt.drop_logs, opt.bus, &sim_time[i]);
       running[pid] = {i, Clock::now()};
     }
     int status = 0;
@@ -279,7 +288,7 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
                 cpu / static_cast<double>(perfs.size()), static_cast<double>(peak) / 1024,
                 static_cast<double>(sum_rss) / 1024 / static_cast<double>(perfs.size()));
   }
-  std::printf("Results: %s (runs.csv, runs.json, summary.md, encounters.svg, encounter_cpa.svg)\n", out.string().c_str());
+  std::printf("Results: %s (runs.csv, runs.json, summary.md, encounters.svg, encounter_cpa.svg, encounters_per_transit.svg, encounters_moos.svg)\n", out.string().c_str());
   for (const auto& f : failures) std::fprintf(stderr, "forehand batch: %s\n", f.c_str());
   if (!failures.empty()) std::fprintf(stderr, "forehand batch: %zu run(s) failed; run the same command again to retry them\n", failures.size());
   return failures.empty() ? 0 : 1;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <set>
 
+#include "density/lane.hpp"
+#include "mission/yaml_fields.hpp"
 #include "mission/yaml_load.hpp"
 #include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
@@ -157,6 +159,7 @@ Experiment load_experiment(const std::string& path) {
   top.child("groups");
   top("ownship", e.ownship, "the vessel whose transits are counted (default: the vessel of group own)");
   top("control", e.control, "the group every other is compared against (default: the first)");
+  top("lane", e.lane, "the traffic lane of the exposure metrics (default: the ownship's density_count polygon)");
   if (top.has("draws")) {
     const YAML::Node d = top.child("draws");
     if (!d.IsMap()) top.fail(d, "draws", "expected a mapping of name: draw", "name: {uniform: [lo, hi], at: path}");
@@ -261,6 +264,34 @@ std::string ownship_of(const Experiment& e, const mission::Mission& m) {
   for (const auto& v : m.vessels)
     if (v.group == "own") return v.name;
   throw ConfigError(e.file + ": ownship: missing, and " + m.file + " has no vessel of group 'own'; name one");
+}
+
+}  // namespace forehand::tools
+
+namespace forehand::tools {
+
+std::vector<geom::Vec2> lane_of(const Experiment& e, const std::string& ownship) {
+  std::vector<geom::Vec2> lane = e.lane;
+  std::string where = e.file + ": lane";
+  if (lane.empty()) {
+    const YAML::Node base = mission::load_yaml_file(e.mission, "base mission of " + e.file);
+    for (const auto& v : base["vessels"]) {
+      if (!v.IsMap() || !v["name"] || v["name"].Scalar() != ownship || !v["helm"] || !v["helm"]["behaviors"]) continue;
+      for (const auto& b : v["helm"]["behaviors"]) {
+        if (!b.IsMap() || !b["type"] || b["type"].Scalar() != "density_count" || !b["polygon"]) continue;
+        YamlReader r(b, e.mission, "vessels." + ownship + ".helm.behaviors.density_count");
+        r("polygon", lane, "the traffic lane");
+        where = e.mission + ": vessels." + ownship + ".helm.behaviors.density_count.polygon";
+      }
+    }
+  }
+  if (lane.empty()) return lane;
+  try {
+    density::ConvexPolygon check(lane);
+  } catch (const std::invalid_argument& ex) {
+    throw ConfigError(where + ": " + ex.what());
+  }
+  return lane;
 }
 
 }  // namespace forehand::tools

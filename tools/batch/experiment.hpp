@@ -45,6 +45,7 @@ struct Experiment {
   std::optional<double> duration;  // overrides the mission's
   std::string ownship;     // "" = the vessel of group "own"
   std::string control;     // the control group (default: the first)
+  std::vector<geom::Vec2> lane;  // the traffic lane of the exposure metrics (empty: see lane_of)
   std::vector<Draw> draws;
   std::vector<Group> groups;
 };
@@ -90,5 +91,11 @@ void unset_at_path(YAML::Node root, const std::string& path);
 
 /// The ownship of the experiment: its `ownship` key or the vessel of group "own".
 std::string ownship_of(const Experiment& e, const mission::Mission& m);
+
+/// The lane the exposure metrics use: the experiment's `lane` key, else the `polygon` of the
+/// ownship's density_count behavior in the base mission (before any group removes it); empty
+/// when neither exists (exposure metrics are then null). Throws mission::ConfigError for a
+/// polygon that is not convex, naming the file and key.
+std::vector<geom::Vec2> lane_of(const Experiment& e, const std::string& ownship);
 
 }  // namespace forehand::tools

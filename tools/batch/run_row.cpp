@@ -10,11 +10,11 @@ namespace forehand::tools {
 
 const std::vector<Metric>& batch_metrics() {
   static const std::vector<Metric> m = {
-      {"encounters", "encounters"},
+      {"encounters", "encounters", "encounters"},
       {"encounter_cpa_mean_m", "mean encounter CPA (m)"},
-      {"near_misses", "near misses"},
+      {"near_misses", "near misses", "near_misses"},
       {"near_miss_cpa_mean_m", "mean near-miss CPA (m)"},
-      {"collisions", "collisions"},
+      {"collisions", "collisions", "collisions"},
       {"collision_cpa_mean_m", "mean collision CPA (m)"},
       {"collision_worst_m", "worst collision CPA (m)"},
       {"ownship_transits", "ownship transits"},
@@ -26,12 +26,75 @@ const std::vector<Metric>& batch_metrics() {
       {"colregs_stand_on_kept_rate", "COLREGS stand-on kept rate"},
       {"colregs_mean_protocol", "COLREGS mean protocol score"},
       {"colregs_mean_score", "COLREGS mean score"},
+      // Counted as MOOS's uFldCollisionDetect would (sampled ranges): comparable with MOOS results.
+      {"moos_encounters", "encounters (MOOS counting)", "moos_encounters"},
+      {"moos_encounter_cpa_mean_m", "mean encounter CPA (MOOS counting, m)"},
+      {"moos_near_misses", "near misses (MOOS counting)", "moos_near_misses"},
+      {"moos_collisions", "collisions (MOOS counting)", "moos_collisions"},
+      // Exposure, and every count per unit of it.
+      {"lane_transits", "ownship lane transits"},
+      {"distance_km", "ownship distance (km)"},
+      {"lane_time_h", "ownship time in the lane (h)"},
+      {"encounters_per_transit", "encounters per lane transit", "encounters", "lane_transits"},
+      {"encounters_per_km", "encounters per km", "encounters", "distance_km"},
+      {"encounters_per_lane_h", "encounters per lane-hour", "encounters", "lane_time_h"},
+      {"near_misses_per_transit", "near misses per lane transit", "near_misses", "lane_transits"},
+      {"near_misses_per_km", "near misses per km", "near_misses", "distance_km"},
+      {"near_misses_per_lane_h", "near misses per lane-hour", "near_misses", "lane_time_h"},
+      {"collisions_per_transit", "collisions per lane transit", "collisions", "lane_transits"},
+      {"collisions_per_km", "collisions per km", "collisions", "distance_km"},
+      {"collisions_per_lane_h", "collisions per lane-hour", "collisions", "lane_time_h"},
+      {"moos_encounters_per_transit", "encounters per lane transit (MOOS counting)", "moos_encounters", "lane_transits"},
+      {"moos_encounters_per_km", "encounters per km (MOOS counting)", "moos_encounters", "distance_km"},
+      {"moos_encounters_per_lane_h", "encounters per lane-hour (MOOS counting)", "moos_encounters", "lane_time_h"},
+      {"moos_near_misses_per_transit", "near misses per lane transit (MOOS counting)", "moos_near_misses", "lane_transits"},
+      {"moos_near_misses_per_km", "near misses per km (MOOS counting)", "moos_near_misses", "distance_km"},
+      {"moos_near_misses_per_lane_h", "near misses per lane-hour (MOOS counting)", "moos_near_misses", "lane_time_h"},
+      {"moos_collisions_per_transit", "collisions per lane transit (MOOS counting)", "moos_collisions", "lane_transits"},
+      {"moos_collisions_per_km", "collisions per km (MOOS counting)", "moos_collisions", "distance_km"},
+      {"moos_collisions_per_lane_h", "collisions per lane-hour (MOOS counting)", "moos_collisions", "lane_time_h"},
   };
   return m;
 }
 
 namespace {
 nlohmann::json mean_or_null(double sum, int n) { return n ? nlohmann::json(sum / n) : nlohmann::json(nullptr); }
+
+// The ownship's events of one counting, as alogcd counts them: a collision is also a near miss.
+struct OwnshipCounts {
+  int enc = 0, near = 0, coll = 0;
+  double enc_sum = 0, near_sum = 0, coll_sum = 0;
+  nlohmann::json worst = nullptr;
+  nlohmann::json cpas = nlohmann::json::array();
+};
+
+OwnshipCounts count_ownship(const nlohmann::json& events, const std::string& ownship) {
+  OwnshipCounts c;
+  for (const auto& ev : events) {
+    if (ev.at("a") != ownship && ev.at("b") != ownship) continue;  // contact-contact pairs do not count
+    const double cpa = ev.at("cpa_m").get<double>();
+    const std::string cls = ev.at("class").get<std::string>();
+    ++c.enc;
+    c.enc_sum += cpa;
+    c.cpas.push_back(cpa);
+    if (cls != "encounter") {
+      ++c.near;
+      c.near_sum += cpa;
+    }
+    if (cls == "collision") {
+      ++c.coll;
+      c.coll_sum += cpa;
+      if (c.worst.is_null() || cpa < c.worst.get<double>()) c.worst = cpa;
+    }
+  }
+  return c;
+}
+
+// count / exposure, null when either is null or the exposure is 0.
+nlohmann::json per(const nlohmann::json& count, const nlohmann::json& exposure) {
+  if (!count.is_number() || !exposure.is_number() || exposure.get<double>() <= 0) return nullptr;
+  return count.get<double>() / exposure.get<double>();
+}
 }  // namespace
 
 nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& s, const std::string& ownship) {
@@ -50,42 +113,37 @@ nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& s, const st
     }
   }
   row["draws"] = draws;
-  int enc = 0, near = 0, coll = 0;
-  double enc_sum = 0, near_sum = 0, coll_sum = 0;
-  nlohmann::json worst = nullptr;
-  nlohmann::json cpas = nlohmann::json::array();
-  for (const auto& ev : s.at("encounters").at("events")) {
-    if (ev.at("a") != ownship && ev.at("b") != ownship) continue;  // contact-contact pairs do not count
-    const double cpa = ev.at("cpa_m").get<double>();
-    const std::string cls = ev.at("class").get<std::string>();
-    ++enc;
-    enc_sum += cpa;
-    cpas.push_back(cpa);
-    if (cls != "encounter") {  // a collision is also a near miss, as alogcd counts them
-      ++near;
-      near_sum += cpa;
-    }
-    if (cls == "collision") {
-      ++coll;
-      coll_sum += cpa;
-      if (worst.is_null() || cpa < worst.get<double>()) worst = cpa;
-    }
-  }
+  const OwnshipCounts c = count_ownship(s.at("encounters").at("events"), ownship);
   const auto& own = s.at("vessels").at(ownship);
   nlohmann::json m;
-  m["encounters"] = enc;
-  m["encounter_cpa_mean_m"] = mean_or_null(enc_sum, enc);
-  m["near_misses"] = near;
-  m["near_miss_cpa_mean_m"] = mean_or_null(near_sum, near);
-  m["collisions"] = coll;
-  m["collision_cpa_mean_m"] = mean_or_null(coll_sum, coll);
-  m["collision_worst_m"] = worst;
+  m["encounters"] = c.enc;
+  m["encounter_cpa_mean_m"] = mean_or_null(c.enc_sum, c.enc);
+  m["near_misses"] = c.near;
+  m["near_miss_cpa_mean_m"] = mean_or_null(c.near_sum, c.near);
+  m["collisions"] = c.coll;
+  m["collision_cpa_mean_m"] = mean_or_null(c.coll_sum, c.coll);
+  m["collision_worst_m"] = c.worst;
   m["ownship_transits"] = own.at("waypoints_captured");
   m["ownship_mean_speed_mps"] = own.at("mean_speed_mps");
   m["time_per_crossing_s"] = own.value("mean_leg_time_s", nlohmann::json(nullptr));
+  if (s.contains("encounters_moos")) {
+    const OwnshipCounts mc = count_ownship(s.at("encounters_moos").at("events"), ownship);
+    m["moos_encounters"] = mc.enc;
+    m["moos_encounter_cpa_mean_m"] = mean_or_null(mc.enc_sum, mc.enc);
+    m["moos_near_misses"] = mc.near;
+    m["moos_collisions"] = mc.coll;
+  }
+  m["distance_km"] = own.at("distance_m").get<double>() / 1000;
+  if (own.contains("lane")) {
+    m["lane_transits"] = own.at("lane").at("transits");
+    m["lane_time_h"] = own.at("lane").at("time_s").get<double>() / 3600;
+  }
+  for (const auto& metric : batch_metrics()) {
+    if (metric.exposure) m[metric.key] = per(m.value(metric.count, nlohmann::json(nullptr)), m.value(metric.exposure, nlohmann::json(nullptr)));
+  }
   row["metrics"] = m;
   row["duration_s"] = s.at("duration_s");
-  row["encounter_cpas_m"] = cpas;
+  row["encounter_cpas_m"] = c.cpas;
   return row;
 }
 

@@ -15,12 +15,22 @@ namespace forehand::tools {
 struct Metric {
   const char* key;    // column name in runs.csv / runs.json
   const char* label;  // in the summary table
+  // Count metrics (events a run has): the raw count's key, so the summary can test the rate of
+  // the events and flag too few of them; nullptr for a metric that is not a count.
+  const char* count = nullptr;
+  // For a count per exposure (per transit, km, lane-hour): the exposure's key; nullptr for a
+  // count per run.
+  const char* exposure = nullptr;
 };
 
 /// The per-run metrics of MISSION.md, in report order.
 const std::vector<Metric>& batch_metrics();
 
-/// The row of `run` from its summary. Encounters count only pairs with the ownship in them.
+/// The row of `run` from its summary. Encounters count only pairs with the ownship in them; the
+/// moos_* metrics are the same passes counted as uFldCollisionDetect does (summary.json
+/// "encounters_moos"); the exposure metrics come from vessels.OWNSHIP.lane (null without a lane),
+/// and every count also per lane transit, per km travelled and per hour in the lane (null when
+/// the exposure is 0).
 /// Also holds "encounter_cpas_m" (every encounter's CPA, for the plots; not a CSV column).
 nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& summary, const std::string& ownship);
 

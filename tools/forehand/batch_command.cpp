@@ -2,6 +2,7 @@
 
 #include "host/cli_checks.hpp"
 #include "tools/batch/batch_runner.hpp"
+#include "tools/batch/power_plan.hpp"
 #include "tools/forehand/commands.hpp"
 
 namespace forehand::cli {
@@ -15,7 +16,35 @@ struct BatchArgs {
   bool quiet = false;
   bool drop_logs = false;
   std::string bus = "local";
+  bool plan = false;
+  std::string pilot;
+  std::optional<double> effect, sd;
+  double power = 0.8;
 };
+
+// --plan: runs nothing; prints the runs per group each comparison needs.
+int plan(const BatchArgs& a, const tools::Experiment& e) {
+  tools::PlanTarget t;
+  t.power = a.power;
+  if (a.effect.has_value() != a.sd.has_value()) {
+    std::cerr << "forehand batch --plan: --effect and --sd come together\n";
+    return kUsage;
+  }
+  nlohmann::json p;
+  if (a.effect) {
+    p = tools::plan_from_effect(*a.effect, *a.sd, e, t);
+  } else {
+    const std::string dir = !a.pilot.empty() ? a.pilot : !a.out.empty() ? a.out : "batches/" + e.name;
+    try {
+      p = tools::plan_from_pilot(tools::load_rows(dir), e, t);
+    } catch (const std::exception& ex) {
+      std::cerr << "forehand batch --plan: " << ex.what() << "\n  give --pilot DIR (a finished batch) or --effect and --sd\n";
+      return kUsage;
+    }
+  }
+  std::cout << tools::plan_table(p);
+  return kOk;
+}
 }  // namespace
 
 void add_batch(CLI::App& app, int& exit_code) {
@@ -31,13 +60,25 @@ void add_batch(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->add_flag("--drop-logs", a->drop_logs,
                 "delete each run's LCM logs once its result row is written (a thesis batch 6 run logs ~1.1 GB)");
+  sub->add_flag("--plan", a->plan,
+                "run nothing: print the runs per group for 80% power (alpha 0.05, Welch) per metric, from --pilot, "
+                "--effect/--sd, or the finished batch in --out (its achieved power)");
+  sub->add_option("--pilot", a->pilot, "with --plan: a finished batch's --out folder (its runs.json) to take differences and sds from")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--effect", a->effect, "with --plan: the difference of means to detect (metric units)");
+  sub->add_option("--sd", a->sd, "with --plan: the sd of the metric in each group")->check(host::number_in(mission::Limits::above(0)));
+  sub->add_option("--power", a->power, "with --plan: the power to reach")->check(host::number_in(mission::Limits{0, 1, true, true}))->capture_default_str();
   sub->footer(
       "Writes <out>/runs/<group>-<i>/ per run, runs.csv and runs.json (group, index, seed, every drawn value,\n"
       "every metric), summary.md (per metric and group: n, mean, sd, % change vs control, 95% CI of the\n"
-      "difference, Welch and Mann-Whitney p), encounters.svg and encounter_cpa.svg. Prints the summary table\n"
+      "difference, Welch and Mann-Whitney p, for counts the exact Poisson rate test, the power at the observed\n"
+      "difference, runs per group for 80% power, flags for few events and over-dispersion), encounters.svg,\n"
+      "encounter_cpa.svg, encounters_per_transit.svg and encounters_moos.svg. Prints the summary table\n"
       "and the throughput. The same command after a kill goes on where it stopped; results never depend on --jobs.\n"
       "Example:\n  forehand batch missions/experiments/batch6.yaml --jobs 2 --out batches/batch6\n"
       "  forehand batch missions/experiments/batch6.yaml --runs 4 --jobs 2   # a quick look\n"
+      "  forehand batch missions/experiments/batch6.yaml --plan --pilot batches/batch6-pilot\n"
+      "  forehand batch missions/experiments/batch6.yaml --plan --effect 0.2 --sd 0.4   # stated effect and sd\n"
       "Exit codes: 0 ok, 1 some runs failed (rerun to retry them), 2 bad experiment or arguments.");
   sub->callback([a, &exit_code] {
     tools::Experiment e;
@@ -45,6 +86,15 @@ void add_batch(CLI::App& app, int& exit_code) {
       e = tools::load_experiment(a->experiment);
     } catch (const mission::ConfigError& ex) {
       std::cerr << "forehand: " << ex.what() << "\n";
+      exit_code = kUsage;
+      return;
+    }
+    if (a->plan) {
+      exit_code = plan(*a, e);
+      return;
+    }
+    if (!a->pilot.empty() || a->effect || a->sd) {
+      std::cerr << "forehand batch: --pilot, --effect and --sd are options of --plan\n";
       exit_code = kUsage;
       return;
     }

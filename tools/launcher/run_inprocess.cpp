@@ -31,6 +31,7 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   h.record_logs(dir.logs());
   // Summarised as the logs are written: the same events, without reading hundreds of MB back.
   RunTally tally(m);
+  if (!opt.lane.empty()) tally.track_lane(opt.lane_vessel, density::ConvexPolygon(opt.lane));
   h.tap_events([&tally](const std::string& community, const lcm::LogEvent& ev) { tally.add(community, ev); });
   write_mission_as_run(dir, m);
   const auto wall0 = std::chrono::steady_clock::now();

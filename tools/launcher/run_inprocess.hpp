@@ -3,6 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "host/appcast.hpp"
 #include "host/inprocess_host.hpp"
@@ -19,6 +22,9 @@ struct InProcessOptions {
   bool progress = true;  // a progress line on stderr
   double appcast_period = host::kAppcastPeriod;  // mission s between APPCASTs (batch: longer)
   host::BusKind bus = host::BusKind::local;      // memq only to measure the LocalBus against
+  // Tally this vessel's exposure to the lane polygon (summary.json vessels.VESSEL.lane).
+  std::string lane_vessel{};
+  std::vector<geom::Vec2> lane{};  // empty: no exposure tally
 };
 
 /// Runs the whole mission on the in-process host into `dir` and returns its summary (also

@@ -9,12 +9,16 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <sstream>
 #include <vector>
 
+#include "density/lane_exposure.hpp"
 #include "tools/encounters/encounter_events.hpp"
 #include "tools/encounters/encounter_report.hpp"
 #include "log/log_reader.hpp"
+#include "shoreside/collisions/collisions_app.hpp"
 
 namespace forehand::tools {
 
@@ -38,6 +42,7 @@ struct VesselTally {
   // largest range between this vessel and the reported position when one arrived.
   std::map<std::string, int64_t> heard;
   double max_heard_range = -1;
+  std::optional<density::LaneExposure> lane;  // when the run tracks this vessel's lane exposure
 };
 
 // How well each app kept its configured rate, from its APPCASTs (the first 5 s are start-up).
@@ -69,6 +74,7 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
     t.speed_sum += n.speed;
     ++t.nav_count;
     t.final = n;
+    if (t.lane) t.lane->add(static_cast<double>(n.utime) * 1e-6, geom::Vec2(n.x, n.y));
   } else if (ev.channel == "NODE_REPORT") {
     fhmsg::node_report_t r;
     if (!logs::decode_event(ev, r) || r.name == vessel) return;
@@ -106,6 +112,10 @@ void read_log(const std::filesystem::path& path, bool missing_is_warning, nlohma
 struct RunTally::Shore {
   std::map<std::string, RateTally> rates;
   encounters::LoggedEvents logged;
+  // The same passes counted as MOOS's uFldCollisionDetect would (sampled ranges), from the
+  // shoreside's NODE_REPORTs with the run's own ranges and rate: "encounters_moos" in summary.json.
+  encounters::MoosRecomputedEvents moos;
+  explicit Shore(const shoreside::CollisionsConfig& c) : moos(c.params, 1.0 / c.rate) {}
 };
 
 struct RunTally::Vessel {
@@ -113,16 +123,23 @@ struct RunTally::Vessel {
   std::map<std::string, RateTally> rates;
 };
 
-RunTally::RunTally(const mission::Mission& m) : m_(m), shore_(std::make_unique<Shore>()) {
+RunTally::RunTally(const mission::Mission& m) : m_(m), shore_(std::make_unique<Shore>(shoreside::collisions_config(m))) {
   for (const auto& v : m.vessels) vessels_[v.name] = std::make_unique<Vessel>();
 }
 
 RunTally::~RunTally() = default;
 
+void RunTally::track_lane(const std::string& vessel, density::ConvexPolygon lane) {
+  const auto it = vessels_.find(vessel);
+  if (it == vessels_.end()) throw std::invalid_argument("track_lane: no vessel named '" + vessel + "' in the mission");
+  it->second->t.lane.emplace(std::move(lane));
+}
+
 void RunTally::add(const std::string& community, const lcm::LogEvent& ev) {
   if (community == "shoreside") {
     tally_rate(ev, shore_->rates);
     shore_->logged.add(ev);
+    shore_->moos.add(ev);
     return;
   }
   if (!last_ || community != last_name_) {
@@ -170,12 +187,19 @@ nlohmann::json RunTally::summary(const std::string& host, nlohmann::json warning
     j["log_events"] = t.events;
     j["reports_heard"] = t.heard;
     j["max_heard_range_m"] = t.max_heard_range;
+    if (t.lane) {
+      j["lane"] = {{"transits", t.lane->transits()}, {"visits", t.lane->visits()}, {"time_s", t.lane->time_inside_s()},
+                   {"distance_m", t.lane->distance_inside_m()}};
+    }
     if (!t.have_nav) warnings.push_back(v.name + ": no NAV in the log");
     vessels[v.name] = j;
   }
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
   s["encounters"] = encounters::figures_json(shore_->logged.events());
+  encounters::MoosRecomputedEvents moos = shore_->moos;  // a copy: summary() may be asked again
+  moos.finish();
+  s["encounters_moos"] = encounters::figures_json(moos.events());
   nlohmann::json app_rates = nlohmann::json::object();
   double worst = 1e9;
   for (const auto& [k, r] : rates) {

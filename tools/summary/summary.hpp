@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "density/lane.hpp"
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
 
@@ -24,6 +25,10 @@ class RunTally {
   ~RunTally();
   RunTally(const RunTally&) = delete;
   RunTally& operator=(const RunTally&) = delete;
+
+  /// Also tallies `vessel`'s exposure to `lane` from its NAV (density::LaneExposure):
+  /// vessels.VESSEL.lane = {"transits", "visits", "time_s", "distance_m"} in the summary. Call before add().
+  void track_lane(const std::string& vessel, density::ConvexPolygon lane);
 
   /// One event of `community`'s bus (a vessel or "shoreside"), in its log's order.
   void add(const std::string& community, const lcm::LogEvent& ev);

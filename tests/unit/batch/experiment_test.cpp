@@ -4,9 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "mission/config_error.hpp"
 #include "tools/batch/batch_summary.hpp"
+#include "tools/batch/power_plan.hpp"
 #include "tools/batch/experiment.hpp"
 
 namespace forehand::tools {
@@ -225,6 +227,74 @@ TEST(BatchSummary, StatisticsOfRows) {
   EXPECT_TRUE((*coll)["groups"][1]["mean"].is_null());
   EXPECT_TRUE((*coll)["groups"][1]["welch_p"].is_null());
   EXPECT_NE(summary_table(s).find("encounters"), std::string::npos);
+}
+
+// Count metrics: the exact Poisson rate test over runs and over lane transits, the power of the
+// Welch comparison at the observed difference and the flags. Hand values (python3 fractions and
+// Simpson's rule, as in tests/unit/stats/power_rate_test.cpp):
+//   encounters, per run: control 0 + 2 in 2 runs, density 3 + 5 in 2: K = 10, p0 = 1/2,
+//   P(X >= 8) doubled = 2 x 56/1024 = 0.109375; rate ratio 4.
+//   per transit: control 2 in 8 transits, density 8 in 4: p0 = 1/3, p = 0.00340395.
+//   power: delta 3, sd sqrt 2 in both, 2 + 2 runs (df 2, ncp 3 / sqrt 2, t_crit 4.302653): V ~ chi2(2)
+//   is exponential, so with v = -2 ln u the power is a plain integral over u in (0, 1): midpoint
+//   rule, 2e6 points: 0.2371305; 80 % first reached with 5 runs (Simpson: 4 runs 0.707, 5 runs 0.835).
+TEST(BatchSummary, CountTestsPowerAndFlags) {
+  const std::string file = write_temp("counts.yaml", experiment("groups: {control: {runs: 2}, density: {runs: 2}}\n"));
+  const Experiment e = load_experiment(file);
+  auto row = [](const char* g, int i, double enc, double transits) {
+    return nlohmann::json{{"group", g}, {"index", i},
+                          {"metrics", {{"encounters", enc}, {"lane_transits", transits}, {"encounters_per_transit", enc / transits}}}};
+  };
+  const std::vector<nlohmann::json> rows = {row("control", 0, 0, 4), row("control", 1, 2, 4), row("density", 0, 3, 2),
+                                            row("density", 1, 5, 2)};
+  const auto s = summarize_batch(rows, e);
+  auto metric = [&](const char* key) -> const nlohmann::json& {
+    for (const auto& m : s["metrics"])
+      if (m["metric"] == key) return m;
+    throw std::runtime_error(std::string("no metric ") + key);
+  };
+  const auto& enc = metric("encounters")["groups"];
+  EXPECT_NEAR(enc[1]["rate_p"].get<double>(), 0.109375, 1e-12);
+  EXPECT_NEAR(enc[1]["rate_ratio"].get<double>(), 4.0, 1e-12);
+  EXPECT_TRUE(enc[0]["rate_p"].is_null());  // the control is not tested against itself
+  EXPECT_NEAR(enc[1]["power"].get<double>(), 0.2371305, 1e-6);
+  EXPECT_EQ(enc[1]["runs_for_80pct"], 5);
+  ASSERT_EQ(enc[0]["flags"].size(), 1u);  // 2 events in the control: fewer than 5
+  EXPECT_EQ(enc[0]["flags"][0], "few events (2)");
+  EXPECT_TRUE(enc[1]["flags"].empty());   // 8 events, dispersion 2/4 = 0.5
+  EXPECT_NEAR(enc[0]["dispersion"].get<double>(), 2.0, 1e-12);  // var 2 / mean 1: not above 2
+  const auto& per = metric("encounters_per_transit")["groups"];
+  EXPECT_NEAR(per[1]["rate_p"].get<double>(), 0.00340395265, 1e-10);
+  EXPECT_NEAR(per[1]["rate_ratio"].get<double>(), 8.0, 1e-12);  // 2/4 against 2/8
+  // A metric that is not a count has no rate test.
+  EXPECT_TRUE(metric("encounter_cpa_mean_m")["groups"][1]["rate_p"].is_null());
+  const std::string table = summary_table(s);
+  EXPECT_NE(table.find("4.00 (0.1094)"), std::string::npos) << table;
+  EXPECT_NE(table.find("few events (2)"), std::string::npos);
+}
+
+TEST(BatchPlan, FromPilotAndFromAStatedEffect) {
+  const std::string file = write_temp("plan.yaml", experiment("groups: {control: {runs: 20}, density: {runs: 20}}\n"));
+  const Experiment e = load_experiment(file);
+  auto row = [](const char* g, int i, double enc) { return nlohmann::json{{"group", g}, {"index", i}, {"metrics", {{"encounters", enc}}}}; };
+  // Pilot: 2 + 2 runs, difference 3, sd sqrt 2 in both (as above): 5 runs needed; with the 20 + 20
+  // runs the experiment plans, the power at that difference is ~1.
+  const auto p = plan_from_pilot({row("control", 0, 0), row("control", 1, 2), row("density", 0, 3), row("density", 1, 5)}, e, {});
+  const nlohmann::json* enc = nullptr;
+  for (const auto& m : p["metrics"])
+    if (m["metric"] == "encounters") enc = &m;
+  ASSERT_TRUE(enc);
+  EXPECT_NEAR((*enc)["diff"].get<double>(), 3, 1e-12);
+  EXPECT_NEAR((*enc)["pilot_power"].get<double>(), 0.2371305, 1e-6);
+  EXPECT_EQ((*enc)["runs_needed"], 5);
+  EXPECT_GT((*enc)["planned_power"].get<double>(), 0.999);
+  // Stated: effect 1 sd: 17 runs per group (R's power.t.test(delta = 1, power = .8): n = 16.71);
+  // 20 + 20 planned runs give 0.869.
+  const auto st = plan_from_effect(1, 1, e, {});
+  ASSERT_EQ(st["metrics"].size(), 1u);
+  EXPECT_EQ(st["metrics"][0]["runs_needed"], 17);
+  EXPECT_NEAR(st["metrics"][0]["planned_power"].get<double>(), 0.8689528, 1e-6);
+  EXPECT_NE(plan_table(st).find("87%"), std::string::npos) << plan_table(st);
 }
 
 }  // namespace
