@@ -1,8 +1,10 @@
 #include "stats/power.hpp"
 
 #include <boost/math/distributions/non_central_t.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <exception>
 
 namespace forehand::stats {
 
@@ -16,8 +18,16 @@ std::optional<double> welch_power(double delta, double sd_a, double sd_b, int n_
   const double df = se2 * se2 / (va * va / (n_a - 1) + vb * vb / (n_b - 1));
   const double ncp = std::fabs(delta) / std::sqrt(se2);
   const double crit = boost::math::quantile(boost::math::complement(boost::math::students_t(df), alpha / 2));
-  const boost::math::non_central_t t(df, ncp);
-  return boost::math::cdf(boost::math::complement(t, crit)) + boost::math::cdf(t, -crit);
+  try {
+    const boost::math::non_central_t t(df, ncp);
+    return boost::math::cdf(boost::math::complement(t, crit)) + boost::math::cdf(t, -crit);
+  } catch (const std::exception&) {
+    // Boost's series gives up for a very large ncp (e.g. 109 at df 2: a mean CPA of two runs per
+    // group with sds of hundredths of a metre). The power is then 1 to double precision, and the
+    // normal approximation says so: Phi(ncp - crit) + Phi(-ncp - crit).
+    const boost::math::normal z;
+    return boost::math::cdf(boost::math::complement(z, crit - ncp)) + boost::math::cdf(z, -ncp - crit);
+  }
 }
 
 std::optional<int> runs_per_group(double delta, double sd_a, double sd_b, double power, double alpha, int max_n) {

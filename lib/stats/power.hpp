@@ -5,6 +5,8 @@
 //   df = se^4 / ((s_a^2/n_a)^2 / (n_a - 1) + (s_b^2/n_b)^2 / (n_b - 1))   (Welch-Satterthwaite),
 // and power = P(T' > t_{1-alpha/2, df}) + P(T' < -t_{1-alpha/2, df}) (Boost.Math non_central_t).
 // With s_a = s_b and n_a = n_b this is exactly R's power.t.test (two.sample, two.sided, strict).
+// Where Boost's non-central t gives up (an ncp of ~100 and more) the normal approximation is used;
+// the power is 1 to double precision there.
 
 #include <optional>
 

@@ -15,7 +15,7 @@ done
 [ "$(wc -l < "$WORK/j1/runs.csv")" = 5 ] || fail "runs.csv should hold a header and 4 rows: $(cat "$WORK/j1/runs.csv")"
 head -1 "$WORK/j1/runs.csv" | grep -q '^group,index,seed,nelson_speed,nelson_heading,abe_speed,deb_start_y,encounters,' ||
   fail "runs.csv header: $(head -1 "$WORK/j1/runs.csv")"
-for f in summary.md summary.json encounters.svg encounter_cpa.svg experiment.yaml; do
+for f in summary.md summary.json encounters.svg encounter_cpa.svg encounters_per_transit.svg encounters_moos.svg experiment.yaml; do
   [ -s "$WORK/j1/$f" ] || fail "$f missing"
 done
 grep -q '^| encounters | control |' "$WORK/j1/summary.md" || fail "summary.md has no encounters row: $(cat "$WORK/j1/summary.md")"
@@ -41,5 +41,13 @@ for r in rows:
     assert ("density_count" in names) == (r["group"] == "density"), names
     for k in ("encounters", "near_misses", "collisions", "ownship_transits", "ownship_mean_speed_mps", "time_per_crossing_s"):
         assert k in r["metrics"], k
+    # Exposure (the lane is the density_count polygon of the base mission, in both groups) and
+    # the MOOS counting, which never counts more passes than the true-CPA counting here.
+    m = r["metrics"]
+    assert m["lane_time_h"] is not None and m["lane_time_h"] >= 0 and m["distance_km"] > 0, m
+    assert m["moos_encounters"] <= m["encounters"], m
+    if m["lane_transits"]:
+        assert abs(m["encounters_per_transit"] - m["encounters"] / m["lane_transits"]) < 1e-12, m
+    assert abs(m["encounters_per_km"] - m["encounters"] / m["distance_km"]) < 1e-12, m
 PY
 echo "batch_jobs: ok ($(wc -l < "$WORK/j1/runs.csv") lines identical with --jobs 1 and 2)"

@@ -8,7 +8,7 @@
 //                             row.json (the result row, written atomically, last) and perf.json
 //   runs.csv, runs.json       every row, in experiment order
 //   summary.md, summary.json  statistics per metric and group
-//   encounters.svg, encounter_cpa.svg
+//   encounters.svg, encounter_cpa.svg, encounters_per_transit.svg, encounters_moos.svg
 // Resuming: a run with a readable row.json is finished and never redone; any other run directory
 // is half-written (killed mid-run) and is removed and run again.
 

@@ -21,6 +21,9 @@ TEST(StatsPower, TwoSampleTAgainstSimpson) {
   EXPECT_NEAR(*welch_power(1, 1, 1, 17, 17), 0.807037, 1e-5);
   EXPECT_NEAR(*welch_power(0, 1, 1, 10, 10), 0.05, 1e-9);        // no effect: the test's level
   EXPECT_NEAR(*welch_power(2, 2, 2, 20, 20), 0.8689528, 1e-6);   // only delta / sd matters
+  // ncp 108.9 at df ~2 (batch 3's mean collision CPA, 2 + 2 runs): Boost's series gives up; the
+  // power is 1 (T' < 4.3 needs chi2(2) > ~1270: probability ~exp(-635)).
+  EXPECT_NEAR(*welch_power(-0.5514, 0.003263, 0.006368, 2, 2), 1.0, 1e-12);
   EXPECT_FALSE(welch_power(1, 1, 1, 1, 20));
   EXPECT_FALSE(welch_power(1, 0, 0, 20, 20));
 }
