@@ -5,8 +5,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# Boost.Math (header-only, Debian libboost-dev): the t distribution and special functions in lib/stats.
-find_package(Boost 1.74 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED)  # Beast (HTTP + WebSocket) for the viewer, header-only
 find_package(CycloneDDS 0.10 REQUIRED)
 
 # LCM 1.3.1 ships no CMake package and its lcm.pc needs glib's .pc (PLATFORM.md).

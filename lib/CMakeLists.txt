@@ -8,6 +8,7 @@ add_library(forehand_core STATIC ${CORE_SOURCES})
 # Values are unchanged (no reassociation, no fast-math): nothing here reads the flags.
 set_source_files_properties(cpa/cpa.cpp ivp/zaic_peak.cpp colregs/objective.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 target_include_directories(forehand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Boost::headers for Boost.Math (header-only): the t, non-central t and binomial distributions in lib/stats.
 target_link_libraries(forehand_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
 
 # forehand_runtime: the app model and the two hosts (LCM udpm / memq), log reading and writing.

@@ -115,13 +115,7 @@ std::filesystem::path shoreside_log_of(const std::filesystem::path& input) {
 }
 
 encounter::EncounterParams recompute_params(const std::optional<std::filesystem::path>& mission, const Ranges& r) {
-  encounter::EncounterParams p;
-  if (mission) p = shoreside::collisions_config(mission::load_mission(mission->string())).params;
-  p.encounter_range = r.encounter;
-  p.near_miss_range = r.near_miss;
-  p.collision_range = r.collision;
-  encounter::validate(p);
-  return p;
+  return moos_params(mission, r).first;  // the same block and ranges; only the detector differs
 }
 
 std::pair<encounter::EncounterParams, double> moos_params(const std::optional<std::filesystem::path>& mission,
