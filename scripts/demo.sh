@@ -26,6 +26,10 @@ step 3 "deploy every vessel from the shoreside (the CLI resends until each vesse
 build/bin/forehand deploy --vessel all "$M" --timeout 15
 
 step 4 "let the fleet run for 40 s (400 mission seconds), then the status screen"
+# The live viewer (five.yaml's shoreside.viewer block): open its address to watch, or command.
+if [ -s "$RUN/viewer.json" ]; then
+  echo "live viewer: $(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["address"])' "$RUN/viewer.json")"
+fi
 sleep 40
 build/bin/forehand status "$M"
 
