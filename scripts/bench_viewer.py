@@ -84,19 +84,24 @@ def synthetic_mission(work, n):
     return path
 
 
-def synthetic(bin_dir, work, n, seconds, browser_too=False):
+def synthetic(bin_dir, work, n, seconds, browser_too=False, comms_range=500, profile=False):
     mission = synthetic_mission(work, n)
-    url_file = os.path.join(work, f"viewer{n}.json")
+    url_file = os.path.join(work, f"viewer{n}_{comms_range}.json")
+    if os.path.exists(url_file):
+        os.remove(url_file)
     wall0 = time.time() + 0.5
     log = open(os.path.join(work, f"viewer{n}.log"), "w")
     viewer = subprocess.Popen([os.path.join(bin_dir, "forehand-viewer"), mission, "--warp", str(WARP), "--wall0", f"{wall0:.6f}",
                                "--token", "bench", "--url-file", url_file], stdout=log, stderr=log)
     load = subprocess.Popen([os.path.join(bin_dir, "bench_viewer_load"), "--vessels", str(n), "--port", "7650", "--warp", str(WARP),
-                             "--wall0", f"{wall0:.6f}", "--duration", str(seconds + 120)], stdout=subprocess.PIPE, text=True)
+                             "--wall0", f"{wall0:.6f}", "--duration", str(seconds + 120), "--comms-range", str(comms_range)],
+                            stdout=subprocess.PIPE, text=True)
     try:
         wait_file(url_file, log=log.name)
         url = json.load(open(url_file))["url"]
         time.sleep(3)
+        if profile:
+            return perf_top(viewer.pid, url, work, seconds), None
         r = measure(viewer.pid, url, seconds)
         fps = None
         if browser_too:
@@ -108,6 +113,19 @@ def synthetic(bin_dir, work, n, seconds, browser_too=False):
         out, _ = load.communicate(timeout=20)
         viewer.wait(timeout=20)
         print(f"    ({out.strip()} on the shoreside bus)", flush=True)
+
+
+def perf_top(pid, url, work, seconds):
+    """Where the viewer's CPU goes (perf record -g), its top symbols by own time."""
+    page = Page(url)
+    data = os.path.join(work, "perf.data")
+    subprocess.run(["perf", "record", "-g", "-o", data, "-p", str(pid), "--", "sleep", str(seconds)],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    page.counting = False
+    out = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
+                         capture_output=True, text=True).stdout
+    rows = [ln.split()[:1] + [" ".join(ln.split()[2:3])] for ln in out.splitlines() if ln.strip() and ln.strip()[0].isdigit()]
+    return rows[:15]
 
 
 def page_frame_rate(work, url, n, wall0):
@@ -159,6 +177,13 @@ def row(label, n, r):
 def main():
     bin_dir, src, work = sys.argv[1], sys.argv[2], sys.argv[3]
     seconds = float(sys.argv[4]) if len(sys.argv) > 4 else 20
+    if len(sys.argv) > 5 and sys.argv[5] == "profile":
+        print(f"viewer with the bus traffic of 50 vessels at warp {WARP}, perf over {seconds:.0f} s; "
+              f"{time.strftime('%Y-%m-%d', time.gmtime())} on {os.cpu_count()} cores (own time by symbol)", flush=True)
+        rows, _ = synthetic(bin_dir, work, 50, seconds, profile=True)
+        for pct, sym in rows:
+            print(f"  {pct:>7}  {sym}")
+        return
     print(f"viewer at warp {WARP}, {seconds:.0f} s of wall time per measurement, one page connected; "
           f"{time.strftime('%Y-%m-%d', time.gmtime())} on {os.cpu_count()} cores", flush=True)
     print(f"{'fleet':<34} {'vessels':>7} {'CPU %core':>10} {'frames/s':>9} {'KiB/s/page':>12} {'snapshot KiB':>13}")
@@ -167,6 +192,8 @@ def main():
     row("bus traffic of 5 vessels", 5, r)
     r, fps = synthetic(bin_dir, work, 50, seconds, browser_too=True)
     row("bus traffic of 50 vessels", 50, r)
+    r, _ = synthetic(bin_dir, work, 50, seconds, comms_range=0)
+    row("  the same without relays", 50, r)
     print(f"page in headless Chromium, 50 vessels, {fps['points']} trail points: {fps['fps']:.1f} frames/s ({fps['draw']} per frame, "
           "redrawing every frame)")
 

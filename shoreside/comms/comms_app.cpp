@@ -44,6 +44,11 @@ void CommsApp::report(app::Report& out) const {
   if (rejected_) out.warnings.push_back(std::to_string(rejected_) + " invalid node report(s) rejected");
 }
 
+CommsConfig comms_config(const mission::Mission& m) {
+  return mission::read_checked_block(mission::shoreside_block(m, "comms"), m.file, "shoreside.comms", CommsConfig{},
+                                     [](const CommsConfig& c) { comms::validate(c.params); }, "see forehand-comms --example");
+}
+
 const app::AppInfo& CommsApp::info() {
   static const app::AppInfo i{
       "comms",
@@ -56,10 +61,7 @@ const app::AppInfo& CommsApp::info() {
         mission::print_example(os, 4, CommsConfig{});
       },
       [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
-        const YAML::Node block = mission::shoreside_block(m, "comms");
-        return std::make_unique<CommsApp>(mission::read_checked_block(
-            block, m.file, "shoreside.comms", CommsConfig{}, [](const CommsConfig& c) { comms::validate(c.params); },
-            "see forehand-comms --example"));
+        return std::make_unique<CommsApp>(comms_config(m));
       },
       true};
   return i;

@@ -29,6 +29,10 @@ void visit(V& v, CommsConfig& c) {
   v("groups", c.params.groups, "relay only within a vessel's own group");
 }
 
+/// shoreside.comms of `m`, checked (mission::ConfigError naming the key): what the app runs with,
+/// and the range the viewer's pulses show.
+CommsConfig comms_config(const mission::Mission& m);
+
 class CommsApp : public app::App {
  public:
   CommsApp(CommsConfig config);

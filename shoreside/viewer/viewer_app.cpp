@@ -48,9 +48,7 @@ PictureMission picture_mission(const mission::Mission& m) {
   for (const auto& v : m.vessels) p.vessels.push_back({v.name, v.type, v.group});
   // Pulses show the range the comms relay uses; a bad comms block is the comms app's error to report.
   try {
-    const YAML::Node block = mission::shoreside_block(m, "comms");
-    p.comms_range = mission::read_checked_block(block, m.file, "shoreside.comms", CommsConfig{}, [](const CommsConfig&) {}, "")
-                        .params.comms_range;
+    p.comms_range = comms_config(m).params.comms_range;
   } catch (const mission::ConfigError&) {
     p.comms_range = -1;
   }
