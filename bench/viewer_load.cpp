@@ -1,8 +1,8 @@
 // bench_viewer_load: the shoreside bus traffic of an N-vessel fleet at warp W, for measuring the
 // viewer alone (scripts/bench_viewer.sh). A real 50-vessel launch is 250+ processes, more than
 // this 2-core machine runs at warp 10; this publishes what such a fleet's shoreside bus carries:
-// per vessel a NODE_REPORT at 2 Hz (the sim's report_rate) and five APPCASTs a mission second
-// (its apps), the comms relay's NODE_REPORT_RELAY for every pair within comms range (every
+// per vessel a NODE_REPORT at 2 Hz (the sim's report_rate) and five APPCASTs a wall second
+// (its apps; host::appcast_period), the comms relay's NODE_REPORT_RELAY for every report heard within comms range (every
 // process on a udpm bus receives every message, so the viewer pays for these too), and the
 // helm's moving VISUAL vector on every tenth vessel at 4 Hz. Vessels sail straight legs across a
 // square and turn back at its edge.
@@ -13,6 +13,8 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <CLI/CLI.hpp>
+
+#include "host/appcast.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> lines{"pose: x=12.34 y=-56.78 hdg=123.4 spd=2.20", "state: DRIVE  mode: ACTIVE:SURVEYING  allstop: clear",
                                        "decision: heading=123 speed=2.2  domain: course 360 x speed 51",
                                        "active: waypt_survey avdcol_v001", "to shoreside: 1234  from shoreside: 5678"};
+  const double cast_period = forehand::host::appcast_period(warp);
   const double start_mission = (wall_now() - wall0) * warp;
   double next_report = start_mission, next_cast = start_mission, next_visual = start_mission, last = start_mission;
   const double start_wall = wall_now();
@@ -112,20 +115,21 @@ int main(int argc, char** argv) {
         reports.push_back(r);
         ++sent;
       }
-      for (const auto& from : reports) {
+      for (const auto& from : reports) {  // one relay message per report, naming its receivers
+        fhmsg::relayed_report_t rr{};
+        rr.utime = from.utime;
+        rr.report = from;
         for (const auto& to : fleet) {
-          if (to.name == from.name || std::hypot(to.x - from.x, to.y - from.y) > comms_range) continue;
-          fhmsg::relayed_report_t rr{};
-          rr.utime = from.utime;
-          rr.to = to.name;
-          rr.report = from;
-          bus.publish("NODE_REPORT_RELAY", &rr);
-          ++sent;
+          if (to.name != from.name && std::hypot(to.x - from.x, to.y - from.y) <= comms_range) rr.to.push_back(to.name);
         }
+        if (rr.to.empty()) continue;
+        rr.num_to = static_cast<int32_t>(rr.to.size());
+        bus.publish("NODE_REPORT_RELAY", &rr);
+        ++sent;
       }
       next_report += 0.5;
     }
-    while (now >= next_cast) {  // each app's appcast once a mission second
+    while (now >= next_cast) {  // each app's appcast once a wall second, as the process host sends them
       for (const auto& v : fleet) {
         for (const char* app : apps) {
           fhmsg::appcast_t a{};
@@ -138,6 +142,7 @@ int main(int argc, char** argv) {
           a.source = "bench:1";
           a.rate_hz = 10;
           a.measured_hz = 10;
+          a.period = cast_period;
           a.iterations = static_cast<int64_t>(next_cast * 10);
           a.lines = lines;
           a.num_lines = static_cast<int32_t>(lines.size());
@@ -146,7 +151,7 @@ int main(int argc, char** argv) {
           ++sent;
         }
       }
-      next_cast += 1.0;
+      next_cast += cast_period;
     }
     while (now >= next_visual) {  // a moving avoidance vector on every tenth vessel
       for (size_t i = 0; i < fleet.size(); i += 10) {

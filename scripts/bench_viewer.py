@@ -164,10 +164,20 @@ def real_five(bin_dir, src, work, seconds):
         pid = [p["pid"] for p in json.load(open(os.path.join(run, "launch.json")))["processes"] if p["app"] == "viewer"][0]
         url = json.load(open(os.path.join(run, "viewer.json")))["url"]
         time.sleep(3)
-        return measure(pid, url, seconds)
+        result = measure(pid, url, seconds)
     finally:
         launch.terminate()
         launch.wait(timeout=60)
+    result["bus"] = shoreside_bus_rates(bin_dir, os.path.join(run, "logs", "shoreside.lcmlog"))
+    return result
+
+
+def shoreside_bus_rates(bin_dir, log):
+    """Messages a wall second on the shoreside bus, by channel, from its log (the logger hears all)."""
+    info = json.loads(subprocess.run([os.path.join(bin_dir, "forehand"), "log", "info", log, "--json"], check=True,
+                                     capture_output=True, text=True).stdout)
+    span = (info["last_t"] - info["first_t"]) / WARP
+    return {"all": info["events"] / span, **{c: v["count"] / span for c, v in info["channels"].items()}}
 
 
 def row(label, n, r):
@@ -187,7 +197,10 @@ def main():
     print(f"viewer at warp {WARP}, {seconds:.0f} s of wall time per measurement, one page connected; "
           f"{time.strftime('%Y-%m-%d', time.gmtime())} on {os.cpu_count()} cores", flush=True)
     print(f"{'fleet':<34} {'vessels':>7} {'CPU %core':>10} {'frames/s':>9} {'KiB/s/page':>12} {'snapshot KiB':>13}")
-    row("five.yaml, real launch (35 procs)", 5, real_five(bin_dir, src, work, seconds))
+    five = real_five(bin_dir, src, work, seconds)
+    row("five.yaml, real launch (35 procs)", 5, five)
+    print("    (shoreside log: " + f"{five['bus']['all']:.0f} messages a wall second: " +
+          ", ".join(f"{c} {n:.0f}" for c, n in five["bus"].items() if c != "all") + ")")
     r, _ = synthetic(bin_dir, work, 5, seconds)
     row("bus traffic of 5 vessels", 5, r)
     r, fps = synthetic(bin_dir, work, 50, seconds, browser_too=True)

@@ -4,14 +4,15 @@
 
 namespace forehand::fleet {
 
-void SenderTracker::note(const std::string& key, const std::string& source, double t) {
+void SenderTracker::note(const std::string& key, const std::string& source, double t, double period) {
   if (source.empty()) return;
   auto& sources = seen_[key];
-  auto [it, fresh] = sources.try_emplace(source, Span{t, t});
+  auto [it, fresh] = sources.try_emplace(source, Span{t, t, 0});
   if (!fresh) it->second.last = std::max(it->second.last, t);
+  it->second.window = periods_ * (period > 0 ? period : 1.0);
   // Forget senders long gone, so a key restarted many times stays small.
   for (auto s = sources.begin(); s != sources.end();) {
-    s = s->second.last < t - 10 * window_s_ ? sources.erase(s) : std::next(s);
+    s = s->second.last < t - 10 * s->second.window ? sources.erase(s) : std::next(s);
   }
 }
 
@@ -20,7 +21,7 @@ std::vector<SenderConflict> SenderTracker::conflicts(double now) const {
   for (const auto& [key, sources] : seen_) {
     std::vector<std::pair<std::string, Span>> live;
     for (const auto& [source, span] : sources)
-      if (span.last >= now - window_s_) live.emplace_back(source, span);
+      if (span.last >= now - span.window) live.emplace_back(source, span);
     std::vector<std::string> clashing;
     for (size_t i = 0; i < live.size(); ++i) {
       for (size_t j = 0; j < live.size(); ++j) {

@@ -18,12 +18,13 @@ struct SenderConflict {
 
 class SenderTracker {
  public:
-  /// A sender not heard for `window_s` seconds is gone (APPCASTs come every second).
-  explicit SenderTracker(double window_s = 5.0) : window_s_(window_s) {}
+  /// A sender not heard for `periods` of its APPCAST period is gone.
+  explicit SenderTracker(double periods = 5.0) : periods_(periods) {}
 
   /// `key` heard from `source` at `t`, on the receiver's own clock, seconds (the message's
   /// mission time does not do: two missions have two epochs). An empty source is ignored.
-  void note(const std::string& key, const std::string& source, double t);
+  /// `period`: seconds on that clock to the sender's next APPCAST (appcast_t.period, 1 at warp 1).
+  void note(const std::string& key, const std::string& source, double t, double period = 1.0);
 
   /// Every key with two senders heard within the window before `now` whose spans of hearing
   /// overlap (one was heard after the other's first message): never a plain restart.
@@ -32,8 +33,9 @@ class SenderTracker {
  private:
   struct Span {
     double first = 0, last = 0;
+    double window = 0;  // periods x the sender's latest period
   };
-  double window_s_;
+  double periods_;
   std::map<std::string, std::map<std::string, Span>> seen_;  // key -> source -> span
 };
 

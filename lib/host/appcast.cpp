@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 #include "clock/clock.hpp"
 
 namespace forehand::host {
@@ -12,7 +14,10 @@ std::string this_process_source() {
   return std::string(host[0] ? host : "localhost") + ":" + std::to_string(getpid());
 }
 
-fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now, AppStats& stats, const Sender& sender) {
+double appcast_period(double warp) { return kAppcastPeriod * std::max(1.0, warp); }
+
+fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now, AppStats& stats, const Sender& sender,
+                              double period) {
   app::Report r;
   a.report(r);
   for (const auto& [channel, count] : bus.garbled_by_channel()) {
@@ -31,6 +36,7 @@ fhmsg::appcast_t make_appcast(const app::App& a, const app::Bus& bus, double now
   m.measured_hz = span > 0 ? static_cast<double>(stats.iterations - stats.iterations_at_last_report) / span : 0.0;
   stats.iterations_at_last_report = stats.iterations;
   stats.last_report_time = now;
+  m.period = period;
   m.iterations = stats.iterations;
   m.messages_in = bus.messages_in();
   m.garbled = bus.garbled();

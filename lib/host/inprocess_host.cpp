@@ -243,7 +243,7 @@ void InProcessHost::run(double until, const std::function<void(double)>& progres
         ++s->stats.iterations;
       }
       if (clock_.utime % appcast_us == 0 && clock_.utime > 0) {
-        s->bus->publish("APPCAST", make_appcast(*s->app, *s->bus, t, s->stats, sender_));
+        s->bus->publish("APPCAST", make_appcast(*s->app, *s->bus, t, s->stats, sender_, static_cast<double>(appcast_us) * 1e-6));
       }
     }
     if (first_step) {

@@ -97,7 +97,8 @@ int run_process(app::App& a, const ProcessOptions& opt) {
   double now = clk.now();
   // Start on the shared grid of iteration times so every run of the same mission lines up.
   double next_iterate = std::max(0.0, std::ceil(now / period) * period);
-  double next_appcast = std::max(kAppcastPeriod, std::ceil(now / kAppcastPeriod) * kAppcastPeriod);
+  const double cast_period = appcast_period(clk.warp);
+  double next_appcast = std::max(cast_period, std::ceil(now / cast_period) * cast_period);
   stats.last_report_time = std::max(0.0, now);
 
   while (!stop_requested()) {
@@ -111,9 +112,9 @@ int run_process(app::App& a, const ProcessOptions& opt) {
       if (next_iterate <= now) next_iterate = std::ceil(now / period) * period + period;
     }
     if (now >= next_appcast) {
-      bus.publish("APPCAST", make_appcast(a, bus, now, stats, sender));
-      next_appcast += kAppcastPeriod;
-      if (next_appcast <= now) next_appcast = std::ceil(now / kAppcastPeriod) * kAppcastPeriod + kAppcastPeriod;
+      bus.publish("APPCAST", make_appcast(a, bus, now, stats, sender, cast_period));
+      next_appcast += cast_period;
+      if (next_appcast <= now) next_appcast = std::ceil(now / cast_period) * cast_period + cast_period;
     }
     const double wake = clk.wall_at(std::min({next_iterate, next_appcast, opt.duration}));
     // Wait on the bus with nanosecond resolution: at warp 20 a 20 Hz app has a 2.5 ms period,

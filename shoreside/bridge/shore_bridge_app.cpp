@@ -37,7 +37,8 @@ void ShoreBridgeApp::on_attach(app::Bus& bus) {
     send(c.target.empty() ? "all" : c.target, "COMMAND", app::Lane::commands, encode(c));
   });
   bus.subscribe<fhmsg::relayed_report_t>("NODE_REPORT_RELAY", [this](const fhmsg::relayed_report_t& r) {
-    send(r.to, "NODE_REPORT", app::Lane::reports, encode(r.report));
+    const std::vector<uint8_t> report = encode(r.report);
+    for (const auto& to : r.to) send(to, "NODE_REPORT", app::Lane::reports, report);
   });
 }
 
@@ -68,7 +69,7 @@ const app::AppInfo& ShoreBridgeApp::info() {
       "pShare / uFldShoreBroker",
       "the shoreside's link to every vessel over Cyclone DDS",
       {{"COMMAND", "fhmsg.command_t", "commands from the CLI, sent to their target", "target=all verb=DEPLOY"},
-       {"NODE_REPORT_RELAY", "fhmsg.relayed_report_t", "comms' relay decisions, sent to one vessel each", "to=abe report.name=ben"}},
+       {"NODE_REPORT_RELAY", "fhmsg.relayed_report_t", "comms' relay decisions: a report and the vessels it goes to", "to=[abe,cal] report.name=ben"}},
       {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20"},
        {"COMMAND_ACK", "fhmsg.command_ack_t", "vessels' acknowledgements", "vessel=abe verb=DEPLOY accepted=true"},
        {"APPCAST", "fhmsg.appcast_t", "every vessel app's status", "app=helm node=abe"},

@@ -1,7 +1,7 @@
 #pragma once
 // forehand-shore-bridge (pShare / uFldShoreBroker): the shoreside group's link to every vessel.
 // Vessel reports, acknowledgements and status arrive as NODE_REPORT, COMMAND_ACK and APPCAST on
-// the shoreside bus; COMMAND goes out to its target; NODE_REPORT_RELAY goes to one vessel.
+// the shoreside bus; COMMAND goes out to its target; NODE_REPORT_RELAY goes to the vessels it names.
 
 #include "app/app.hpp"
 #include "mission/fields.hpp"

@@ -45,7 +45,7 @@ void CollisionsApp::on_attach(app::Bus& bus) {
     }
   });
   bus.subscribe<fhmsg::appcast_t>("APPCAST", [this](const fhmsg::appcast_t& a) {
-    if (a.node != "shoreside") senders_.note(a.node + "/" + a.app, a.source, now_);
+    if (a.node != "shoreside") senders_.note(a.node + "/" + a.app, a.source, now_, a.period);
   });
 }
 

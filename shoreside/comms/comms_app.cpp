@@ -23,13 +23,19 @@ void CommsApp::on_attach(app::Bus& bus) {
 }
 
 void CommsApp::iterate(double now) {
-  for (const auto& [to, rep] : relay_.relays(now)) {
+  // relays() orders its pairs by sender, so each sender's receivers are one run: one message.
+  const auto relays = relay_.relays(now);
+  for (size_t i = 0; i < relays.size();) {
+    const std::string& from = relays[i].second.name;
     fhmsg::relayed_report_t m;
     m.utime = clock::to_utime(now);
-    m.to = to;
-    m.report = latest_[rep.name];
+    m.report = latest_[from];
+    for (; i < relays.size() && relays[i].second.name == from; ++i) {
+      m.to.push_back(relays[i].first);
+      ++relayed_to_[relays[i].first];
+    }
+    m.num_to = static_cast<int32_t>(m.to.size());
     bus().publish("NODE_REPORT_RELAY", m);
-    ++relayed_to_[to];
   }
   stale_ = relay_.stale(now);
 }
@@ -55,7 +61,7 @@ const app::AppInfo& CommsApp::info() {
       "uFldNodeComms",
       "range-limited relay of node reports between vessels",
       {{"NODE_REPORT", "fhmsg.node_report_t", "every vessel's node report", "name=abe x=80 y=20 group=contacts"}},
-      {{"NODE_REPORT_RELAY", "fhmsg.relayed_report_t", "one report for one vessel", "to=nelson report.name=abe"}},
+      {{"NODE_REPORT_RELAY", "fhmsg.relayed_report_t", "one report and the vessels it goes to", "to=[ben,nelson] report.name=abe"}},
       [](std::ostream& os) {
         os << "shoreside:\n  comms:\n";
         mission::print_example(os, 4, CommsConfig{});

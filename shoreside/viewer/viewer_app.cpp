@@ -102,8 +102,8 @@ void ViewerApp::iterate(double now) {
   for (const auto& u : commands_.tick(bus(), now)) {
     picture_.add_note(now, u.verb + " to " + u.target + ": no acknowledgement within 3 s", true);
   }
-  // Appcasts are the bulk of a frame and change about once a mission second per app: about
-  // once a wall second is enough for a reader.
+  // Appcasts are the bulk of a frame and come about once a wall second per app
+  // (host::appcast_period): they go out once a wall second too.
   const int64_t per_second = std::max<int64_t>(1, std::llround(config_.frame_rate));
   json delta = picture_.take_delta(now, frames_ % per_second == 1 || per_second == 1);
   if (!link_) return;

@@ -13,7 +13,8 @@ launch_two_deployed 900
 extra=()
 trap 'kill -TERM "$launcher" "${extra[@]}" 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$WORK"' EXIT
 wait_until 30 "launch.json written" test -s "$L"
-status() { "$BIN/forehand" status "$M" --listen 1 -v > "$WORK/status.txt" 2>&1 || true; }
+# 2.5 s: two APPCASTs of each sender (one a wall second) overlap, which is what "at once" means.
+status() { "$BIN/forehand" status "$M" --listen 2.5 -v > "$WORK/status.txt" 2>&1 || true; }
 surveying() { status; grep -qE "^alder +ACTIVE:SURVEYING " "$WORK/status.txt"; }
 wait_until 60 "mission two running" surveying
 

@@ -123,6 +123,13 @@ def live(work, address, abe_sim_pid):
         for name in colours:
             if name != "abe" and (st[name][2] is None or st[name][2] < 0.3 or "ACTIVE:" not in st[name][3]):
                 fail(f"{name} should go on: {st[name][3]}")
+        # Hold the map still, as a user watching one vessel would: a drag on it ends the page's
+        # fitting of the whole fleet (else nelson leaving the view between the shots moves every
+        # vessel's pixels, abe's too).
+        r = b.evaluate("(() => { const r = document.getElementById('map').getBoundingClientRect();"
+                       " return [r.left + r.width / 2, r.top + 0.9 * r.height]; })()")
+        b.drag(r[0], r[1], r[0] + 12, r[1])
+        time.sleep(0.3)
         shot3, shot4 = os.path.join(work, "live3.png"), os.path.join(work, "live4.png")
         b.screenshot(shot3)
         st3 = fleet_states(b)

@@ -34,7 +34,7 @@ struct StatusArgs {
   bool watch = false;
   bool verbose = false;
   bool vessels_only = false;
-  double stale = 5 * host::kAppcastPeriod;  // mission seconds without an APPCAST before an app is suspect
+  double stale = 0;  // mission seconds without an APPCAST before an app is suspect; 0: 5 of its periods
 };
 
 // Decodes what the shoreside bus carries into the board; a message that does not decode is counted.
@@ -148,8 +148,9 @@ void add_status(CLI::App& app, int& exit_code) {
   sub->add_flag("--watch", a->watch, "refresh until Ctrl-C");
   sub->add_flag("-v,--verbose", a->verbose, "every status line of every app");
   sub->add_flag("--vessels", a->vessels_only, "the vessels and warnings only (--watch does so by itself on a terminal under 100 columns)");
-  sub->add_option("--stale", a->stale, "mission seconds without an APPCAST after which an app is reported silent")
-      ->capture_default_str()
+  sub->add_option("--stale", a->stale,
+                  "mission seconds without an APPCAST after which an app is reported silent (default: 5 of the app's\n"
+                  "APPCAST periods; an app sends one about every wall second, so 5 s at warp 1, 50 s at warp 10)")
       ->check(host::number_in(mission::Limits::between(1, 3600)));
   sub->footer("Every app the mission runs (the shoreside's and each vessel's apps:) is checked: one never heard,\n"
               "or silent for more than --stale mission seconds, is a WARNING line, and a vessel whose helm is\n"

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "host/appcast.hpp"
 #include "shoreside/shoreside_apps.hpp"
 #include "vehicles/vessel_apps.hpp"
 
@@ -23,13 +24,17 @@ void StatusBoard::add(const fhmsg::node_report_t& r) {
   newest = std::max(newest, r.utime);
 }
 
-void StatusBoard::add(const fhmsg::appcast_t& a) { add(a, static_cast<double>(a.utime) * 1e-6); }
+void StatusBoard::add(const fhmsg::appcast_t& a) { note(a, static_cast<double>(a.utime) * 1e-6, a.period); }
 
-void StatusBoard::add(const fhmsg::appcast_t& a, double received) {
+// On the listener's wall clock an APPCAST comes about every kAppcastPeriod (below warp 1 less
+// often, which the message cannot tell: the window is as it was before APPCASTs had a period).
+void StatusBoard::add(const fhmsg::appcast_t& a, double received) { note(a, received, host::kAppcastPeriod); }
+
+void StatusBoard::note(const fhmsg::appcast_t& a, double received, double period) {
   const std::string key = a.node + "/" + a.app;
   apps[key] = a;
   newest = std::max(newest, a.utime);
-  senders.note(key, a.source, received);
+  senders.note(key, a.source, received, period);
   last_received = std::max(last_received, received);
 }
 
@@ -45,7 +50,9 @@ MissionHealth mission_health(const StatusBoard& b, const std::vector<ExpectedApp
     if (it != b.apps.end()) {
       a.heard = true;
       a.silent_s = b.now() - static_cast<double>(it->second.utime) * 1e-6;
-      a.stale = a.silent_s > stale_after_s;
+      // By default each app by its own period: at warp 10 APPCASTs come every 10 mission seconds.
+      const double period = it->second.period > 0 ? it->second.period : host::kAppcastPeriod;
+      a.stale = a.silent_s > (stale_after_s > 0 ? stale_after_s : host::kSilentPeriods * period);
     }
     h.apps.push_back(a);
   }

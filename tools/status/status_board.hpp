@@ -40,6 +40,9 @@ struct StatusBoard {
   void add(const fhmsg::appcast_t& a);
   void add(const fhmsg::appcast_t& a, double received);
   double now() const { return static_cast<double>(newest) * 1e-6; }
+
+ private:
+  void note(const fhmsg::appcast_t& a, double received, double period);
 };
 
 /// The mission a listener belongs to: APPCASTs naming another id or another digest of the same id
@@ -58,7 +61,7 @@ struct AppHealth {
 };
 
 /// Health of every expected app: an app never heard, or silent for more than `stale_after_s`
-/// mission seconds (APPCASTs come every kAppcastPeriod), is not ok. Also lists apps heard that the
+/// mission seconds (<= 0: host::kSilentPeriods of the period its last APPCAST states), is not ok. Also lists apps heard that the
 /// mission does not run (another mission on the same port, or a stray process) as `strays`.
 struct MissionHealth {
   std::vector<AppHealth> apps;

@@ -33,6 +33,27 @@ TEST(SenderTracker, KeysAreJudgedApartAndEmptySourcesIgnored) {
   EXPECT_TRUE(t.conflicts(1).empty());
 }
 
+TEST(SenderTracker, TheWindowIsInTheSendersOwnPeriods) {
+  // At warp 10 an APPCAST comes every 10 mission seconds: two senders interleaved 5 s apart are
+  // live together only when the window counts in their period, not in seconds.
+  SenderTracker t(5);
+  for (double s = 0; s < 100; s += 10) {
+    t.note("alder/sim", "h:1", s, 10);
+    t.note("alder/sim", "h:2", s + 5, 10);
+  }
+  EXPECT_EQ(t.conflicts(96).size(), 1u);
+  SenderTracker by_seconds(5);  // the same messages judged with a 1 s period: never both live
+  for (double s = 0; s < 100; s += 10) {
+    by_seconds.note("alder/sim", "h:1", s);
+    by_seconds.note("alder/sim", "h:2", s + 5);
+  }
+  EXPECT_TRUE(by_seconds.conflicts(96).empty());
+  // h:1 stops at 90; 5 periods later (140) it is gone and the conflict with it.
+  for (double s = 105; s < 150; s += 10) t.note("alder/sim", "h:2", s, 10);
+  EXPECT_EQ(t.conflicts(135).size(), 1u);
+  EXPECT_TRUE(t.conflicts(145).empty());
+}
+
 TEST(SenderTracker, DescribeNamesTheAppAndEverySender) {
   const std::string d = describe({"alder/sim", {"h:1", "h:2"}});
   EXPECT_NE(d.find("alder/sim: 2 senders at once (h:1, h:2)"), std::string::npos) << d;

@@ -7,18 +7,13 @@
 #include "clock/clock.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
 #include "unit/support/mock_bus.hpp"
+#include "unit/support/node_report.hpp"
 
 namespace forehand::shoreside {
 namespace {
 
 fhmsg::node_report_t report(const std::string& name, double t, double x, double y) {
-  fhmsg::node_report_t r{};
-  r.utime = clock::to_utime(t);
-  r.name = name;
-  r.x = x;
-  r.y = y;
-  r.speed = 2;
-  return r;
+  return test_support::node_report(name, t, x, y, 2);
 }
 
 TEST(CollisionsOnMockBus, APassThreeMetresApartIsOneCollision) {

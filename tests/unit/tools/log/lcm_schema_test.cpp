@@ -78,13 +78,15 @@ TEST(LcmSchema, DecodesArraysNestedStructsAndEveryPrimitive) {
   EXPECT_EQ(j->begin().key(), "utime");  // declaration order kept
 
   fhmsg::relayed_report_t r{};
-  r.to = "abe";
+  r.to = {"abe", "cal"};
+  r.num_to = 2;
   r.report.name = "ben";
   r.report.x = 80;
   r.report.index = -7;
   const auto rb = encode(r);
   const auto rj = LcmSchema::project().decode(rb.data(), static_cast<int>(rb.size()), error);
   ASSERT_TRUE(rj) << error;
+  EXPECT_EQ((*rj)["to"], nlohmann::json::array({"abe", "cal"}));
   EXPECT_EQ((*rj)["report"]["name"], "ben");
   EXPECT_EQ((*rj)["report"]["x"].get<double>(), 80.0);
   EXPECT_EQ((*rj)["report"]["index"], -7);

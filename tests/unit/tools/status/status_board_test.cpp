@@ -77,6 +77,30 @@ TEST(StatusBoard, EverythingFreshIsQuiet) {
   EXPECT_FALSE(h.helm_stale("alder"));
 }
 
+TEST(StatusBoard, ByDefaultEachAppIsJudgedByItsOwnPeriod) {
+  // At warp 10 APPCASTs come every 10 mission s: 20 s of silence is two periods, not a death;
+  // 60 s is six. An APPCAST without a period (an older build) counts as 1 s.
+  const auto m = mission::parse_mission(kMission, "st.yaml");
+  const auto expected = expected_apps(m);
+  StatusBoard b;
+  for (const auto& e : expected) {
+    fhmsg::appcast_t a = cast(e.node, e.kind, 100);
+    a.period = 10;
+    b.add(a);
+  }
+  fhmsg::appcast_t helm = cast("alder", "helm", 80);
+  helm.period = 10;
+  b.add(helm);
+  EXPECT_TRUE(mission_health(b, expected, 0).warnings().empty());
+  helm.utime = clock::to_utime(40);
+  b.apps["alder/helm"] = helm;
+  EXPECT_TRUE(has(mission_health(b, expected, 0).warnings(), "alder/helm: silent for 60.0 s"));
+  EXPECT_TRUE(mission_health(b, expected, 100).warnings().empty());  // an explicit --stale wins
+  b.apps["alder/helm"].period = 0;
+  b.apps["alder/helm"].utime = clock::to_utime(94);
+  EXPECT_TRUE(has(mission_health(b, expected, 0).warnings(), "alder/helm: silent for 6.0 s"));
+}
+
 fhmsg::appcast_t from(const std::string& node, const std::string& app, double t, const std::string& source,
                       const std::string& id = "st", const std::string& digest = "d1") {
   fhmsg::appcast_t a = cast(node, app, t);
