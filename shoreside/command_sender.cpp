@@ -7,12 +7,12 @@
 namespace forehand::shoreside {
 
 int64_t CommandSender::send(app::Bus& bus, double now, const std::string& verb, const std::vector<std::string>& targets,
-                            uint64_t tag) {
+                            uint64_t tag, const std::vector<std::string>& args) {
   // Mission time in ms, then a counter: unique across restarts of the owner within a run.
   const int64_t sequence = clock::to_utime(now) / 1000 * 1000 + (counter_++ % 1000);
   auto& list = pending_[sequence];
   for (const auto& t : targets) {
-    list.push_back({verb, t, tag, timing_.give_up, timing_.resend_every});
+    list.push_back({verb, t, tag, timing_.give_up, timing_.resend_every, args});
     publish(bus, now, sequence, list.back());
     ++sent_;
   }
@@ -21,13 +21,15 @@ int64_t CommandSender::send(app::Bus& bus, double now, const std::string& verb, 
 }
 
 void CommandSender::publish(app::Bus& bus, double now, int64_t sequence, const Pending& p) {
-  fhmsg::command_t c;
+  fhmsg::command_t c{};
   c.utime = clock::to_utime(now);
   c.mission_id = mission_id_;
   c.target = p.target;
   c.verb = p.verb;
   c.sequence = sequence;
   c.sender = sender_;
+  c.args = p.args;
+  c.num_args = static_cast<int32_t>(c.args.size());
   bus.publish("COMMAND", c);
 }
 

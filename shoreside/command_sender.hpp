@@ -32,9 +32,11 @@ class CommandSender {
   CommandSender(std::string mission_id, std::string sender, Timing timing)
       : mission_id_(std::move(mission_id)), sender_(std::move(sender)), timing_(timing) {}
 
-  /// Publishes `verb` to each target at mission time `now`; `tag` is the owner's (who asked).
-  /// Returns the command's sequence number, unique across restarts of the owner within a run.
-  int64_t send(app::Bus& bus, double now, const std::string& verb, const std::vector<std::string>& targets, uint64_t tag = 0);
+  /// Publishes `verb` (with `args`: POKE's updates, RESET's fields) to each target at mission time
+  /// `now`; `tag` is the owner's (who asked). Returns the command's sequence number, unique across
+  /// restarts of the owner within a run.
+  int64_t send(app::Bus& bus, double now, const std::string& verb, const std::vector<std::string>& targets, uint64_t tag = 0,
+               const std::vector<std::string>& args = {});
   /// An acknowledgement on the bus: true when it answers one of ours (which is then done).
   bool on_ack(const fhmsg::command_ack_t& a);
   /// One iteration of the owner: resends what is due; returns the commands given up.
@@ -50,6 +52,7 @@ class CommandSender {
     std::string verb, target;
     uint64_t tag;
     int left, resend_in;
+    std::vector<std::string> args;
   };
   void publish(app::Bus& bus, double now, int64_t sequence, const Pending& p);
 

@@ -179,6 +179,18 @@ void YamlReader::operator()(const char* key, std::vector<double>& v, const char*
   v = std::move(out);
 }
 
+void YamlReader::operator()(const char* key, std::vector<std::string>& v, const char*) {
+  const YAML::Node n = get(key);
+  if (!n) return;
+  if (!n.IsSequence()) fail(n, key, "expected a list of strings", "[a, b, ...]");
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) fail(item, key, "expected a string, not a list or mapping", "a quoted string");
+    out.push_back(item.Scalar());
+  }
+  v = std::move(out);
+}
+
 void YamlReader::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
@@ -253,6 +265,12 @@ void ExamplePrinter::operator()(const char* key, const std::vector<double>& v, c
     s += format_number(v[i]);
   }
   line(key, s + "]", std::string(doc) + " (each " + lim.describe() + ")");
+}
+
+void ExamplePrinter::operator()(const char* key, const std::vector<std::string>& v, const char* doc) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", \"" : "\"") + v[i] + "\"";
+  line(key, s + "]", doc);
 }
 
 }  // namespace forehand::mission

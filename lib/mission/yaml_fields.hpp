@@ -32,6 +32,8 @@ class YamlReader {
   void operator()(const char* key, std::vector<geom::Vec2>& v, const char* doc);
   /// Numbers as a YAML list [a, b, ...], each within `lim`.
   void operator()(const char* key, std::vector<double>& v, const char* doc, Limits lim = {});
+  /// Strings as a YAML list [a, b, ...] of scalars.
+  void operator()(const char* key, std::vector<std::string>& v, const char* doc);
 
   /// The node under `key` (marked as known); an undefined node when absent.
   YAML::Node child(const char* key);
@@ -80,6 +82,7 @@ class ExamplePrinter {
   void operator()(const char* key, const geom::Vec2& v, const char* doc);
   void operator()(const char* key, const std::vector<geom::Vec2>& v, const char* doc);
   void operator()(const char* key, const std::vector<double>& v, const char* doc, Limits lim = {});
+  void operator()(const char* key, const std::vector<std::string>& v, const char* doc);
 
  private:
   void line(const char* key, const std::string& value, const std::string& comment);

@@ -50,6 +50,19 @@ void validate(const WaypointParams& p) {
 
 WaypointEngine::WaypointEngine(WaypointParams p) : params_(std::move(p)) { validate(params_); }
 
+void WaypointEngine::keep_progress_of(const WaypointEngine& old) {
+  if (!(old.params_.points == params_.points)) return;
+  index_ = old.index_;
+  cycles_ = old.cycles_;
+  repeats_so_far_ = old.repeats_so_far_;
+  captures_ = old.captures_;
+  slips_ = old.slips_;
+  line_crossings_ = old.line_crossings_;
+  min_dist_ = old.min_dist_;
+  previous_point_ = old.previous_point_;
+  last_arrival_ = old.last_arrival_;
+}
+
 geom::Vec2 WaypointEngine::next_point() const { return params_.points[static_cast<std::size_t>(index_)]; }
 
 double WaypointEngine::distance_to_next(const geom::Vec2& ownship) const {

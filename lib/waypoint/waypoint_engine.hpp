@@ -89,6 +89,10 @@ class WaypointEngine {
 
   const WaypointParams& params() const { return params_; }
 
+  /// After a parameter update: continues where `old` was (point index, cycles, counts) when its
+  /// points are these; with other points, starts again at the first.
+  void keep_progress_of(const WaypointEngine& old);
+
  private:
   // Which arrival test, if any, fires for the current point at this distance.
   Arrival arrival_at(const geom::Vec2& ownship, double dist) const;

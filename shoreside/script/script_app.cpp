@@ -16,6 +16,7 @@ struct EntryFields {
   double delay = 0;
   std::string vessel = "all";
   std::string command;
+  std::vector<std::string> args;
 };
 
 template <class V>
@@ -25,7 +26,8 @@ void visit(V& v, EntryFields& e) {
   v("after", e.after, "VESSEL=MODE: send once that vessel's helm first reports the mode (plus delay)");
   v("delay", e.delay, "seconds after `after` is seen", Limits::at_least(0));
   v("vessel", e.vessel, "the vessel to command, or all");
-  v("command", e.command, "the command", mission::Choices{{"DEPLOY", "RETURN", "STATION", "ALLSTOP"}});
+  v("command", e.command, "the command", mission::Choices{{"DEPLOY", "RETURN", "STATION", "ALLSTOP", "POKE", "RESET"}});
+  v("args", e.args, "POKE's updates [helm.behaviors.NAME.KEY=VALUE, ...] or RESET's fields [x=.., y=.., heading=.., speed=..]");
 }
 
 constexpr const char* kSender = "forehand-script";
@@ -54,10 +56,16 @@ std::vector<ScriptEntry> read_script(const mission::Mission& m) {
     e.delay = f.delay;
     e.vessel = f.vessel;
     e.command = f.command;
+    e.args = f.args;
     const bool has_at = list[i]["at"].IsDefined(), has_after = list[i]["after"].IsDefined();
     if (has_at == has_after) r.fail(list[i], "", "give exactly one of 'at' and 'after'", "at: SECONDS | after: VESSEL=MODE");
     if (has_at && e.at < 0) r.fail(list[i]["at"], "at", "a time before the mission starts", "a number >= 0");
-    if (f.command.empty()) r.fail(list[i], "command", "no command", "DEPLOY | RETURN | STATION | ALLSTOP");
+    if (f.command.empty()) r.fail(list[i], "command", "no command", "DEPLOY | RETURN | STATION | ALLSTOP | POKE | RESET");
+    const bool takes_args = f.command == "POKE" || f.command == "RESET";
+    if (takes_args && f.args.empty()) {
+      r.fail(list[i], "args", f.command + " needs args", f.command == "POKE" ? "[helm.behaviors.NAME.KEY=VALUE, ...]" : "[x=.., y=.., heading=.., speed=..]");
+    }
+    if (!takes_args && !f.args.empty()) r.fail(list[i]["args"], "args", f.command + " takes no args", "args only with POKE or RESET");
     if (!known(e.vessel)) r.fail(list[i]["vessel"], "vessel", "no vessel named '" + e.vessel + "'", names);
     if (has_after) {
       const auto eq = f.after.find('=');
@@ -90,7 +98,9 @@ void ScriptApp::on_attach(app::Bus& bus) {
       }
     }
   });
-  bus.subscribe<fhmsg::command_ack_t>("COMMAND_ACK", [this](const fhmsg::command_ack_t& a) { commands_.on_ack(a); });
+  bus.subscribe<fhmsg::command_ack_t>("COMMAND_ACK", [this](const fhmsg::command_ack_t& a) {
+    if (commands_.on_ack(a) && !a.accepted) warnings_.push_back(a.vessel + " refused " + a.verb + ": " + a.detail);
+  });
 }
 
 void ScriptApp::iterate(double now) {
@@ -98,7 +108,7 @@ void ScriptApp::iterate(double now) {
     State& s = state_[i];
     if (s.fired || s.due < 0 || now < s.due) continue;
     const ScriptEntry& e = entries_[i];
-    commands_.send(bus(), now, e.command, e.vessel == "all" ? vessels_ : std::vector<std::string>{e.vessel}, i);
+    commands_.send(bus(), now, e.command, e.vessel == "all" ? vessels_ : std::vector<std::string>{e.vessel}, i, e.args);
     s.fired = true;
     char buf[160];
     std::snprintf(buf, sizeof buf, "t=%.2f %s: %s to %s", now, e.path.c_str(), e.command.c_str(), e.vessel.c_str());
@@ -131,7 +141,9 @@ const app::AppInfo& ScriptApp::info() {
         os << "script:   # top level of the mission file\n"
               "  - {at: 5, vessel: all, command: DEPLOY}\n"
               "  - {at: 300, vessel: henry, command: RETURN}\n"
-              "  - {after: henry=ACTIVE:RETURNING, delay: 60, vessel: henry, command: STATION}\n";
+              "  - {after: henry=ACTIVE:RETURNING, delay: 60, vessel: henry, command: STATION}\n"
+              "  - {at: 120, vessel: henry, command: POKE, args: [helm.behaviors.survey.speed=1.5]}   # MOOS updates\n"
+              "  - {at: 200, vessel: henry, command: RESET, args: [x=0, y=-20, heading=180, speed=0]}  # USM_RESET\n";
       },
       [](const mission::Mission& m, const mission::VesselSpec&) -> std::unique_ptr<app::App> {
         return std::make_unique<ScriptApp>(m, read_script(m));

@@ -1,13 +1,15 @@
 #pragma once
 // forehand-script (uTimerScript): the mission's `script:` list, run by the shoreside group on
 // either host, so a step test or a staged scenario is one mission file. Each entry sends a command
-// (DEPLOY, RETURN, STATION, ALLSTOP) to a vessel or all, at a mission time, or a delay after a
-// vessel's helm first reports a mode. Commands take the CLI's path (COMMAND on the shoreside bus,
-// resent until acknowledged) and so are logged like any other.
+// (DEPLOY, RETURN, STATION, ALLSTOP; POKE with its updates, RESET with a pose) to a vessel or all,
+// at a mission time, or a delay after a vessel's helm first reports a mode. Commands take the
+// CLI's path (COMMAND on the shoreside bus, resent until acknowledged) and so are logged like any
+// other.
 //
 //   script:
 //     - {at: 5, vessel: all, command: DEPLOY}
 //     - {after: henry=ACTIVE:RETURNING, delay: 30, vessel: henry, command: STATION}
+//     - {at: 60, vessel: henry, command: POKE, args: [helm.behaviors.const_hdg.heading=180]}
 
 #include <fhmsg/node_report_t.hpp>
 
@@ -26,6 +28,7 @@ struct ScriptEntry {
   double delay = 0;          // seconds after `after` is seen
   std::string vessel = "all";
   std::string command;
+  std::vector<std::string> args;  // POKE's updates, RESET's fields
   std::string path;          // "script[2]", for status and errors
 };
 

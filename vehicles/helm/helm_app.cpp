@@ -7,6 +7,7 @@
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/visual_t.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -15,6 +16,7 @@
 #include "clock/clock.hpp"
 #include "ivp/domain_limits.hpp"
 #include "mission/yaml_fields.hpp"
+#include "vehicles/command_ack.hpp"
 #include "vehicles/helm/behaviors/factory.hpp"
 
 namespace forehand::vehicles {
@@ -35,6 +37,7 @@ ivp::Domain make_domain(const DomainConfig& d, const mission::YamlReader& r, con
 struct ParsedHelm {
   HelmConfig config;
   HelmBehaviors behaviors;
+  BehaviorEntries entries;
 };
 
 contacts::LedgerParams ledger_params(const ContactsConfig& c) {
@@ -60,6 +63,7 @@ ParsedHelm read_helm(const mission::Mission& m, const mission::VesselSpec& v) {
       },
       "decay_start <= decay_end");
   out.behaviors = make_behaviors(r.child("behaviors"), m, v, path + ".behaviors");
+  out.entries = BehaviorEntries(m, v, node["behaviors"], path + ".behaviors");
   r.finish();
   return out;
 }
@@ -117,18 +121,56 @@ bool HelmApp::apply(const std::string& verb) {
   return true;
 }
 
+BehaviorUpdate HelmApp::poke(const std::vector<std::string>& args) {
+  BehaviorUpdate u = entries_.prepare(args);
+  for (auto& [name, built] : u.rebuilt) {
+    if (!built.fixed.empty()) {
+      auto it = std::find_if(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == name; });
+      if (it == behaviors_.end()) {  // cannot happen for a fixed behavior (only spawned ones retire)
+        u = {};
+        u.detail = "behavior '" + name + "' is not running";
+        break;
+      }
+    }
+  }
+  if (u.ok) {
+    for (auto& [name, built] : u.rebuilt) {
+      if (!built.fixed.empty()) {
+        auto it = std::find_if(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == name; });
+        built.fixed.front()->continue_from(**it);
+        *it = std::move(built.fixed.front());
+      } else {
+        // A template: contacts alerted from now on get the new parameters; running instances keep theirs.
+        for (size_t i = 0; i < templates_.size(); ++i) {
+          if (templates_[i].common.name != name) continue;
+          templates_[i] = built.templates.front();
+          alerts_[i] = templates_[i].alert();
+        }
+      }
+    }
+    entries_.commit(u);
+    ++pokes_;
+  } else {
+    ++pokes_refused_;
+  }
+  last_poke_ = (u.ok ? "poked: " : "poke refused: ") + u.detail;
+  return u;
+}
+
 void HelmApp::on_command(const fhmsg::command_t& c) {
   if (c.mission_id != mission_id_) return;  // another mission's command: not ours to answer
   if (c.target != "all" && c.target != node()) return;
+  if (c.verb == "RESET") return;  // the simulator's to answer
   ++commands_;
-  fhmsg::command_ack_t ack;
-  ack.utime = clock::to_utime(bus().now());
-  ack.mission_id = mission_id_;
-  ack.vessel = node();
-  ack.verb = c.verb;
-  ack.sequence = c.sequence;
-  ack.sender = c.sender;
-  ack.accepted = apply(c.verb);
+  fhmsg::command_ack_t ack = ack_of(c, node(), kind(), bus().now());
+  if (c.verb == "POKE") {
+    const BehaviorUpdate u = poke(c.args);
+    ack.accepted = u.ok;
+    ack.detail = u.detail;
+  } else {
+    ack.accepted = apply(c.verb);
+    if (!ack.accepted) ack.detail = "unknown verb '" + c.verb + "'; allowed: DEPLOY, RETURN, STATION, ALLSTOP, POKE, RESET";
+  }
   ack.mode = mode();
   bus().publish("COMMAND_ACK", ack);
 }
@@ -381,6 +423,9 @@ void HelmApp::report(app::Report& out) const {
   out.lines.push_back(act);
   // Constraints the last decision had to drop: obligations that could not all be met at once.
   for (const auto& r : relaxed_) out.lines.push_back("relaxed: " + r);
+  if (pokes_ || pokes_refused_) {
+    out.lines.push_back("pokes: " + std::to_string(pokes_) + " applied, " + std::to_string(pokes_refused_) + " refused; last " + last_poke_);
+  }
   for (const auto& b : behaviors_) b->status(out.lines);
   if (!templates_.empty() || !ledger_.reports().empty()) {
     std::ostringstream cs;
@@ -408,7 +453,7 @@ const app::AppInfo& HelmApp::info() {
       "pHelmIvP",
       "behavior-based multi-objective helm over course x speed",
       {{"NAV", "fhmsg.nav_t", "ownship pose", "x=12.3 y=-40 heading=181.5 speed=2"},
-       {"COMMAND", "fhmsg.command_t", "DEPLOY / RETURN / STATION / ALLSTOP for this vessel or all",
+       {"COMMAND", "fhmsg.command_t", "DEPLOY / RETURN / STATION / ALLSTOP, and POKE (behavior parameters), for this vessel or all",
         "mission_id=alpha target=all verb=DEPLOY sequence=1"},
        {"DENSITY", "fhmsg.density_t", "predicted density per speed, for density_count behaviors",
         "vessel=nelson speeds=[0.1..5] utility=[100,..,60]"},
@@ -436,7 +481,9 @@ const app::AppInfo& HelmApp::info() {
       },
       [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
         ParsedHelm h = read_helm(m, v);
-        return std::make_unique<HelmApp>(m, v, h.config, std::move(h.behaviors.fixed), std::move(h.behaviors.templates));
+        auto helm = std::make_unique<HelmApp>(m, v, h.config, std::move(h.behaviors.fixed), std::move(h.behaviors.templates));
+        helm->set_behavior_entries(std::move(h.entries));
+        return helm;
       }};
   return i;
 }

@@ -18,6 +18,7 @@
 #include "app/app.hpp"
 #include "contacts/contact_ledger.hpp"
 #include "vehicles/helm/behaviors/avd_colregs.hpp"
+#include "vehicles/helm/behavior_updates.hpp"
 #include "vehicles/helm/behaviors/behavior.hpp"
 #include "vehicles/helm/helm_config.hpp"
 
@@ -36,6 +37,11 @@ class HelmApp : public app::App {
 
   /// Applies a command verb (DEPLOY, RETURN, STATION, ALLSTOP); false when the verb is unknown.
   bool apply(const std::string& verb);
+  /// The mission entries its behaviors were built from: what POKE updates (none: POKE is refused).
+  void set_behavior_entries(BehaviorEntries entries) { entries_ = std::move(entries); }
+  /// A POKE's updates ("helm.behaviors.NAME.KEY=VALUE"), all or none; the detail says what
+  /// changed or why nothing did.
+  BehaviorUpdate poke(const std::vector<std::string>& args);
   std::string mode() const;
   bool driving() const { return drive_; }
   const contacts::ContactLedger& contacts() const { return ledger_; }
@@ -65,6 +71,9 @@ class HelmApp : public app::App {
   std::vector<std::unique_ptr<Behavior>> behaviors_;
   std::vector<bool> was_running_;
   std::vector<AvdColregsConfig> templates_;
+  BehaviorEntries entries_;
+  int64_t pokes_ = 0, pokes_refused_ = 0;
+  std::string last_poke_;  // its detail, for the appcast
   std::vector<contacts::AlertSpec> alerts_;  // one per template, same order
   contacts::ContactLedger ledger_;
   contacts::AlertTracker alert_tracker_;

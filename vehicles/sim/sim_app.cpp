@@ -1,5 +1,6 @@
 #include "vehicles/sim/sim_app.hpp"
 
+#include <fhmsg/command_ack_t.hpp>
 #include <fhmsg/nav_t.hpp>
 #include <fhmsg/node_report_t.hpp>
 
@@ -7,6 +8,8 @@
 #include <sstream>
 
 #include "clock/clock.hpp"
+#include "marine/sim_reset.hpp"
+#include "vehicles/command_ack.hpp"
 #include "mission/yaml_fields.hpp"
 
 namespace forehand::vehicles {
@@ -31,8 +34,8 @@ SimConfig read_config(const mission::Mission& m, const mission::VesselSpec& v) {
 }
 }  // namespace
 
-SimApp::SimApp(const mission::VesselSpec& vessel, SimConfig config)
-    : App(vessel.name), vessel_(vessel), config_(std::move(config)) {
+SimApp::SimApp(const mission::VesselSpec& vessel, SimConfig config, std::string mission_id)
+    : App(vessel.name), vessel_(vessel), mission_id_(std::move(mission_id)), config_(std::move(config)) {
   state_.x = vessel.start.x;
   state_.y = vessel.start.y;
   state_.heading = vessel.start.heading;
@@ -49,6 +52,26 @@ void SimApp::on_attach(app::Bus& bus) {
     helm_mode_ = m.state == "DRIVE" ? m.mode : m.state;
     helm_allstop_ = m.allstop;
   });
+  bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) { on_command(c); });
+}
+
+void SimApp::on_command(const fhmsg::command_t& c) {
+  // RESET (uSimMarine's USM_RESET) is the sim's; the helm answers every other verb.
+  if (c.verb != "RESET" || mission_id_.empty() || c.mission_id != mission_id_) return;
+  if (c.target != "all" && c.target != node()) return;
+  fhmsg::command_ack_t ack = ack_of(c, node(), kind(), bus().now());
+  try {
+    const marine::SimState before = state_;
+    state_ = marine::reset_state(state_, c.args);
+    ack.accepted = true;
+    ack.detail = "reset from " + marine::describe_pose(before) + " to " + marine::describe_pose(state_);
+    ++resets_;
+  } catch (const std::invalid_argument& e) {
+    ack.accepted = false;
+    ack.detail = e.what();
+  }
+  ack.mode = helm_mode_;
+  bus().publish("COMMAND_ACK", ack);
 }
 
 void SimApp::iterate(double now) {
@@ -95,7 +118,8 @@ void SimApp::report(app::Report& out) const {
                       " spd=" + fixed(state_.speed, 2));
   out.lines.push_back("actuation: rudder=" + fixed(act_.rudder, 1) + " thrust=" + fixed(act_.thrust, 1) +
                       " (" + std::to_string(actuations_) + " received)");
-  out.lines.push_back("node reports: " + std::to_string(report_index_) + ", helm mode " + helm_mode_);
+  out.lines.push_back("node reports: " + std::to_string(report_index_) + ", helm mode " + helm_mode_ +
+                      (resets_ ? ", resets: " + std::to_string(resets_) : ""));
   if (actuations_ == 0 && last_time_ > 5) out.warnings.push_back("no ACTUATION received yet");
 }
 
@@ -105,8 +129,10 @@ const app::AppInfo& SimApp::info() {
       "uSimMarine + pNodeReporter",
       "vessel kinematics from rudder and thrust; publishes NAV and node reports",
       {{"ACTUATION", "fhmsg.actuation_t", "rudder and thrust from the controller", "rudder=12.5 thrust=40"},
-       {"HELM_STATE", "fhmsg.helm_state_t", "helm mode for the node report", "state=DRIVE mode=ACTIVE:SURVEYING"}},
+       {"HELM_STATE", "fhmsg.helm_state_t", "helm mode for the node report", "state=DRIVE mode=ACTIVE:SURVEYING"},
+       {"COMMAND", "fhmsg.command_t", "RESET (USM_RESET): put the vessel at a pose and speed", "target=henry verb=RESET args=[x=0,y=-20,heading=180,speed=0]"}},
       {{"NAV", "fhmsg.nav_t", "pose every iteration", "name=henry x=12.3 y=-40 heading=181.5 speed=2"},
+       {"COMMAND_ACK", "fhmsg.command_ack_t", "acknowledgement of each RESET", "vessel=henry verb=RESET accepted=true app=sim"},
        {"NODE_REPORT_LOCAL", "fhmsg.node_report_t", "node report at report_rate",
         "name=henry type=kayak x=12.3 y=-40 heading=181.5 speed=2 mode=ACTIVE:SURVEYING"}},
       [](std::ostream& os) {
@@ -114,7 +140,7 @@ const app::AppInfo& SimApp::info() {
         mission::print_example(os, 6, SimConfig{});
       },
       [](const mission::Mission& m, const mission::VesselSpec& v) -> std::unique_ptr<app::App> {
-        return std::make_unique<SimApp>(v, read_config(m, v));
+        return std::make_unique<SimApp>(v, read_config(m, v), m.id);
       }};
   return i;
 }

@@ -3,6 +3,7 @@
 // and publishes NAV every iteration and NODE_REPORT_LOCAL at report_rate.
 
 #include <fhmsg/actuation_t.hpp>
+#include <fhmsg/command_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
 
 #include "app/app.hpp"
@@ -12,7 +13,8 @@ namespace forehand::vehicles {
 
 class SimApp : public app::App {
  public:
-  SimApp(const mission::VesselSpec& vessel, SimConfig config);
+  /// `mission_id`: RESET commands of this mission only (empty: none is answered).
+  SimApp(const mission::VesselSpec& vessel, SimConfig config, std::string mission_id = "");
   static const app::AppInfo& info();
 
   void iterate(double now) override;
@@ -27,8 +29,11 @@ class SimApp : public app::App {
 
  private:
   void publish_node_report(double now);
+  void on_command(const fhmsg::command_t& c);
 
   mission::VesselSpec vessel_;
+  std::string mission_id_;
+  int64_t resets_ = 0;
   SimConfig config_;
   marine::SimState state_;
   marine::Actuation act_;

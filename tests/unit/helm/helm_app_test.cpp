@@ -94,7 +94,7 @@ class HelmAppHost : public ::testing::Test {
 
   // Publishes a command on henry's bus and delivers it (and any acknowledgement) at once.
   void command(const std::string& verb, const std::string& target = "henry", const std::string& mission_id = "harbor-1") {
-    fhmsg::command_t c;
+    fhmsg::command_t c{};
     c.utime = 0;
     c.mission_id = mission_id;
     c.target = target;

@@ -4,6 +4,7 @@
 
 #include <fhmsg/command_t.hpp>
 #include <fhmsg/helm_state_t.hpp>
+#include <fhmsg/nav_t.hpp>
 #include <gtest/gtest.h>
 
 #include "host/inprocess_host.hpp"
@@ -62,6 +63,58 @@ TEST(ScriptEntries, BadEntriesNameTheKeyAndWhatIsAllowed) {
   EXPECT_NE(error_of("script:\n  - {after: bob=ACTIVE:RETURNING, command: RETURN}\n").find("no vessel named 'bob'"), std::string::npos);
   EXPECT_NE(error_of("script:\n  - {at: 2, command: DEPLOY, when: now}\n").find("script[0].when: unknown key"), std::string::npos);
   EXPECT_NE(error_of("script: {at: 2}\n").find("expected a list of entries"), std::string::npos);
+  EXPECT_NE(error_of("script:\n  - {at: 2, command: POKE}\n").find("script[0].args: POKE needs args"), std::string::npos);
+  EXPECT_NE(error_of("script:\n  - {at: 2, command: DEPLOY, args: [x=1]}\n").find("script[0].args: DEPLOY takes no args"), std::string::npos);
+  EXPECT_NE(error_of("script:\n  - {at: 2, command: RESET, args: x=1}\n").find("script[0].args: expected a list of strings"), std::string::npos);
+}
+
+struct Navs {
+  std::vector<fhmsg::nav_t> all;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const fhmsg::nav_t* m) { all.push_back(*m); }
+  fhmsg::nav_t at(double t) const {
+    fhmsg::nav_t last{};
+    for (const auto& n : all)
+      if (static_cast<double>(n.utime) * 1e-6 <= t) last = n;
+    return last;
+  }
+};
+
+TEST(ScriptApp, AHeadingStepAndAResetAreOneMissionFile) {
+  // The MOOS textbook heading step: hold 90, poke 180 at t = 40; then USM_RESET at t = 100.
+  const mission::Mission m = mission::parse_mission(R"(name: step
+id: step
+vessels:
+  - name: henry
+    port: 7601
+    start: {x: 0, y: 0, heading: 90, speed: 0}
+    helm:
+      start_deployed: true
+      behaviors:
+        - {type: constant_heading, name: const_hdg, mode: SURVEYING, heading: 90}
+        - {type: constant_speed, name: const_spd, mode: SURVEYING, speed: 2}
+script:
+  - {at: 40, vessel: henry, command: POKE, args: [helm.behaviors.const_hdg.heading=180]}
+  - {at: 100, vessel: henry, command: RESET, args: ["x=500, y=-300"]}
+  - {at: 110, vessel: henry, command: POKE, args: [helm.behaviors.const_hdg.heading=400]}
+)", "step.yaml");
+  host::InProcessHost h;
+  tools::add_mission_apps(h, m);
+  Navs navs;
+  test_support::watch(h.bus("henry"), "NAV", &Navs::on, &navs);
+  h.run(120);
+  EXPECT_NEAR(navs.at(39).heading, 90, 1.0);
+  EXPECT_NEAR(navs.at(99).heading, 180, 1.0);
+  EXPECT_GT(navs.at(39).x, 40);                   // it went east before the step
+  EXPECT_LT(navs.at(99).y, navs.at(60).y - 40);   // and south after it
+  const auto reset = navs.at(100.3);
+  EXPECT_NEAR(reset.x, 500, 2);
+  EXPECT_NEAR(reset.y, -300, 2);
+  EXPECT_NEAR(navs.at(119).heading, 180, 1.0);  // the refused poke changed nothing
+  app::Report r;
+  for (auto* a : h.apps())
+    if (a->kind() == "script") a->report(r);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.warnings[0].rfind("henry refused POKE: vessels[0].helm.behaviors[0].heading: ", 0), 0u) << r.warnings[0];
 }
 
 struct States {

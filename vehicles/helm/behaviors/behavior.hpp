@@ -128,7 +128,19 @@ class Behavior {
   const BehaviorCommon& common() const { return common_; }
   const std::string& name() const { return common_.name; }
 
+  /// A live update (POKE): this behavior, built from the updated entry, replaces `old` (same type
+  /// and name). It takes over the duration clock and whatever carry_state keeps, as MOOS's
+  /// setParam on the running behavior would.
+  void continue_from(const Behavior& old) {
+    first_run_ = old.first_run_;
+    timed_out_ = old.timed_out_;
+    carry_state(old);
+  }
+
  protected:
+  /// What a behavior keeps of its predecessor across a live update; `old` is of the same class.
+  virtual void carry_state(const Behavior& old) { (void)old; }
+
   std::string error_;
 
  private:

@@ -15,6 +15,8 @@ std::string kinds_text(const char* separator) {
   return out;
 }
 
+}  // namespace
+
 // One entry: a behavior, or a template (avd_colregs), added to `out`; returns its name.
 std::string make_one(const BehaviorEntry& e, HelmBehaviors& out) {
   if (!e.node.IsMap()) e.fail("", "expected a behavior mapping", "type, name, mode, ...");
@@ -31,8 +33,6 @@ std::string make_one(const BehaviorEntry& e, HelmBehaviors& out) {
   }
   return out.fixed.size() > fixed ? out.fixed.back()->name() : out.templates.back().common.name;
 }
-
-}  // namespace
 
 HelmBehaviors make_behaviors(const YAML::Node& list, const mission::Mission& m, const mission::VesselSpec& v,
                              const std::string& path) {

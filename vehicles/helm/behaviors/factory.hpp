@@ -21,6 +21,11 @@ struct HelmBehaviors {
 HelmBehaviors make_behaviors(const YAML::Node& list, const mission::Mission& m, const mission::VesselSpec& v,
                              const std::string& path);
 
+struct BehaviorEntry;
+/// Builds one entry of helm.behaviors into `out` (a behavior, or an avd_colregs template), checked
+/// as make_behaviors checks each; returns its name. Throws mission::ConfigError.
+std::string make_one(const BehaviorEntry& e, HelmBehaviors& out);
+
 /// Prints an example behaviors list (for forehand-helm --example).
 void print_behavior_examples(std::ostream& os, int indent);
 

@@ -62,6 +62,14 @@ bool WaypointBehavior::just_completed() {
 
 void WaypointBehavior::on_idle() { running_ = false; }
 
+void WaypointBehavior::carry_state(const Behavior& old) {
+  const auto& before = static_cast<const WaypointBehavior&>(old);
+  running_ = before.running_;
+  reached_total_ = before.reached_total_;
+  laps_total_ = before.laps_total_;
+  engine_.keep_progress_of(before.engine_);
+}
+
 void WaypointBehavior::status(std::vector<std::string>& lines) const {
   std::ostringstream os;
   os << name() << ": index=" << engine_.index() << "/" << engine_.params().points.size() << " reached=" << reached_total_

@@ -56,6 +56,11 @@ class WaypointBehavior : public Behavior {
   double leg_speed() const;
   int laps() const override;
 
+ protected:
+  /// Progress along the points is kept when they are the same; new points start again at the
+  /// first (MOOS: setting points resets the index and the cycle count).
+  void carry_state(const Behavior& old) override;
+
  private:
   WaypointConfig config_;
   waypoint::WaypointEngine engine_;
