@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config liblcm-dev liblcm-bin libeigen3-dev cyclonedds-dev cyclonedds-tools
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libboost-dev iproute2 python3 python3-yaml time
-          chromium fonts-liberation)  # headless rendering of the replay page (tests/integration/replay.sh)
+          chromium fonts-liberation   # headless rendering of the replay page (tests/integration/replay.sh)
+          slurm-wlm munge)            # the one-node Slurm cluster of tests/integration/slurm.sh
 
 missing=()
 for p in "${PACKAGES[@]}"; do

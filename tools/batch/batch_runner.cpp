@@ -133,6 +133,8 @@ class Progress {
   Clock::time_point t0_ = Clock::now();
 };
 
+}  // namespace
+
 void check_out_dir(const fs::path& out, const Experiment& e) {
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
@@ -148,6 +150,8 @@ void check_out_dir(const fs::path& out, const Experiment& e) {
     write_file_atomically(copy, text);
   }
 }
+
+namespace {
 
 void write_outputs(const fs::path& out, const Experiment& e, const std::vector<nlohmann::json>& rows, const nlohmann::json& summary,
                    const std::string& header) {
@@ -174,33 +178,82 @@ void write_outputs(const fs::path& out, const Experiment& e, const std::vector<n
                         box_strip_svg(e.name + ": encounters per run, MOOS counting", "encounters", moos));
 }
 
+// The summary table and every output file, from the finished rows (in plan order).
+void summarize(const fs::path& out, const Experiment& e, const std::vector<nlohmann::json>& rows) {
+  std::vector<nlohmann::json> done;
+  for (const auto& r : rows)
+    if (!r.is_null()) done.push_back(r);
+  const auto summary = summarize_batch(done, e);
+  std::ostringstream header;
+  header << "# " << e.name << ": " << done.size() << " runs of " << e.file;
+  write_outputs(out, e, done, summary, header.str());
+  std::cout << summary_table(summary);
+}
+
 }  // namespace
+
+fs::path batch_out_dir(const Experiment& e, const BatchOptions& opt) {
+  return opt.out.empty() ? fs::path("batches") / e.name : fs::path(opt.out);
+}
+
+std::vector<nlohmann::json> finished_rows(const fs::path& out, const std::vector<PlannedRun>& plan) {
+  std::vector<nlohmann::json> rows(plan.size());
+  for (size_t i = 0; i < plan.size(); ++i) rows[i] = finished_row(out / "runs" / plan[i].id() / "row.json", plan[i]);
+  return rows;
+}
+
+int collect_batch(const Experiment& e, const BatchOptions& opt) {
+  const auto plan = plan_runs(e, opt.runs);
+  const fs::path out = batch_out_dir(e, opt);
+  check_out_dir(out, e);
+  const auto rows = finished_rows(out, plan);
+  std::vector<std::string> missing;
+  for (size_t i = 0; i < plan.size(); ++i)
+    if (rows[i].is_null()) missing.push_back(plan[i].id());
+  if (!missing.empty()) {
+    std::string list;
+    for (size_t i = 0; i < missing.size() && i < 20; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 20) list += ", ... (" + std::to_string(missing.size() - 20) + " more)";
+    std::fprintf(stderr, "forehand batch %s: %zu of %zu runs have no row yet in %s: %s\n"
+                 "  no summary written; resubmit (the same --slurm command does only these) or wait for the running job\n",
+                 e.name.c_str(), missing.size(), plan.size(), out.string().c_str(), list.c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "forehand batch %s: all %zu runs finished, summary written to %s\n", e.name.c_str(), plan.size(), out.string().c_str());
+  summarize(out, e, rows);
+  if (opt.share) std::printf("Rows: %s/runs/ (runs.csv and the summary: forehand batch --collect)\n", out.string().c_str());
+  else std::printf("Results: %s (runs.csv, runs.json, summary.md, encounters.svg, encounter_cpa.svg, encounters_per_transit.svg, encounters_moos.svg)\n", out.string().c_str());
+  return 0;
+}
 
 int run_batch(const Experiment& e, const BatchOptions& opt) {
   const auto plan = plan_runs(e, opt.runs);
   const std::string ownship = ownship_of(e, plan.front().mission);
   const std::vector<geom::Vec2> lane = lane_of(e, ownship);
-  const fs::path out = opt.out.empty() ? fs::path("batches") / e.name : fs::path(opt.out);
+  const fs::path out = batch_out_dir(e, opt);
   check_out_dir(out, e);
 
-  std::vector<nlohmann::json> rows(plan.size());
+  std::vector<nlohmann::json> rows = finished_rows(out, plan);
+  const size_t first = opt.share ? std::min(opt.share->first, plan.size()) : 0;
+  const size_t last = opt.share ? std::min(opt.share->second, plan.size()) : plan.size();
   std::vector<size_t> todo;
-  for (size_t i = 0; i < plan.size(); ++i) {
-    rows[i] = finished_row(out / "runs" / plan[i].id() / "row.json", plan[i]);
+  for (size_t i = first; i < last; ++i)
     if (rows[i].is_null()) todo.push_back(i);
-  }
-  const size_t already = plan.size() - todo.size();
-  std::fprintf(stderr, "forehand batch %s: %zu runs (%zu already finished), %d job%s, into %s\n", e.name.c_str(), plan.size(), already,
-               opt.jobs, opt.jobs == 1 ? "" : "s", out.string().c_str());
+  const size_t already = (last - first) - todo.size();
+  std::string share;
+  if (opt.share) share = " (runs " + std::to_string(first + 1) + "-" + std::to_string(last) + " of " + std::to_string(plan.size()) + ")";
+  std::fprintf(stderr, "forehand batch %s%s: %zu runs (%zu already finished), %d job%s, into %s\n", e.name.c_str(), share.c_str(), last - first,
+               already, opt.jobs, opt.jobs == 1 ? "" : "s", out.string().c_str());
 
   // One mission-time slot per run, shared with the children (written by them, read here).
   void* page = ::mmap(nullptr, sizeof(double) * plan.size(), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (page == MAP_FAILED) throw std::runtime_error("cannot map the progress page: " + std::string(std::strerror(errno)));
   double* sim_time = static_cast<double*>(page);
   double total_sim = 0, done_sim = 0;
-  for (size_t i = 0; i < plan.size(); ++i) {
-    total_sim += plan[i].mission.duration;
-    sim_time[i] = rows[i].is_null() ? 0.0 : plan[i].mission.duration;
+  for (size_t i = 0; i < plan.size(); ++i) {  // the runs of this share only
+    const bool mine = i >= first && i < last;
+    total_sim += mine ? plan[i].mission.duration : 0.0;
+    sim_time[i] = mine && !rows[i].is_null() ? plan[i].mission.duration : 0.0;
     done_sim += sim_time[i];
   }
   auto simulated = [&] {
@@ -211,7 +264,7 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
   size_t done_runs = already;
 
   std::fflush(nullptr);  // children must not inherit unflushed output
-  Progress progress(opt.progress, plan.size(), already, total_sim, done_sim);
+  Progress progress(opt.progress, last - first, already, total_sim, done_sim);
   std::map<pid_t, std::pair<size_t, Clock::time_point>> running;
   std::vector<Perf> perfs;
   std::vector<std::string> failures;
@@ -264,14 +317,7 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
   ::munmap(page, sizeof(double) * plan.size());
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  std::vector<nlohmann::json> done;
-  for (const auto& r : rows)
-    if (!r.is_null()) done.push_back(r);
-  const auto summary = summarize_batch(done, e);
-  std::ostringstream header;
-  header << "# " << e.name << ": " << done.size() << " runs of " << e.file;
-  write_outputs(out, e, done, summary, header.str());
-  std::cout << summary_table(summary);
+  if (!opt.share) summarize(out, e, rows);
 
   if (!perfs.empty()) {
     double sim = 0, cpu = 0;
@@ -288,7 +334,8 @@ int run_batch(const Experiment& e, const BatchOptions& opt) {
                 cpu / static_cast<double>(perfs.size()), static_cast<double>(peak) / 1024,
                 static_cast<double>(sum_rss) / 1024 / static_cast<double>(perfs.size()));
   }
-  std::printf("Results: %s (runs.csv, runs.json, summary.md, encounters.svg, encounter_cpa.svg, encounters_per_transit.svg, encounters_moos.svg)\n", out.string().c_str());
+  if (opt.share) std::printf("Rows: %s/runs/ (runs.csv and the summary: forehand batch --collect)\n", out.string().c_str());
+  else std::printf("Results: %s (runs.csv, runs.json, summary.md, encounters.svg, encounter_cpa.svg, encounters_per_transit.svg, encounters_moos.svg)\n", out.string().c_str());
   for (const auto& f : failures) std::fprintf(stderr, "forehand batch: %s\n", f.c_str());
   if (!failures.empty()) std::fprintf(stderr, "forehand batch: %zu run(s) failed; run the same command again to retry them\n", failures.size());
   return failures.empty() ? 0 : 1;

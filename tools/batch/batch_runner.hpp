@@ -12,11 +12,17 @@
 // Resuming: a run with a readable row.json is finished and never redone; any other run directory
 // is half-written (killed mid-run) and is removed and run again.
 
+#include <filesystem>
 #include <optional>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "host/inprocess_host.hpp"
 #include "tools/batch/experiment.hpp"
+#include "tools/batch/run_row.hpp"
 
 namespace forehand::tools {
 
@@ -27,7 +33,25 @@ struct BatchOptions {
   bool progress = true;
   bool drop_logs = false;   // delete each run's LCM logs once its row is written (thesis batch 6: ~1.1 GB per run)
   host::BusKind bus = host::BusKind::local;  // the in-process bus (memq: to measure against, scripts/bench_batch.sh)
+  // A share of the batch (a Slurm task, `--task I`): only the runs at plan positions
+  // [first, last) are run, and runs.csv and the summary are left to `--collect`.
+  std::optional<std::pair<size_t, size_t>> share;
 };
+
+/// The output folder of a batch: --out, or batches/<experiment name>.
+std::filesystem::path batch_out_dir(const Experiment& e, const BatchOptions& opt);
+
+/// Creates the output folder and its runs/, and keeps the experiment file there; throws
+/// std::runtime_error when it holds a different experiment's results or cannot be made.
+void check_out_dir(const std::filesystem::path& out, const Experiment& e);
+
+/// The finished row of each planned run (in plan order), null where the run has no row yet.
+std::vector<nlohmann::json> finished_rows(const std::filesystem::path& out, const std::vector<PlannedRun>& plan);
+
+/// --collect: when every run has its row, writes runs.csv, runs.json, the summary and the plots
+/// and prints the summary table (returns 0); otherwise writes nothing, names the missing runs on
+/// stderr and returns 1.
+int collect_batch(const Experiment& e, const BatchOptions& opt);
 
 /// Runs the experiment and writes its outputs; prints the summary table and the throughput.
 /// Returns 0 when every run finished, 1 when some failed (the rest are kept; rerun to retry).

@@ -3,6 +3,7 @@
 #include "host/cli_checks.hpp"
 #include "tools/batch/batch_runner.hpp"
 #include "tools/batch/power_plan.hpp"
+#include "tools/batch/slurm.hpp"
 #include "tools/forehand/commands.hpp"
 
 namespace forehand::cli {
@@ -20,6 +21,9 @@ struct BatchArgs {
   std::string pilot;
   std::optional<double> effect, sd;
   double power = 0.8;
+  bool slurm = false, collect = false;
+  std::optional<int> task;
+  tools::SlurmOptions s;
 };
 
 // --plan: runs nothing; prints the runs per group each comparison needs.
@@ -68,6 +72,25 @@ void add_batch(CLI::App& app, int& exit_code) {
   sub->add_option("--effect", a->effect, "with --plan: the difference of means to detect (metric units)");
   sub->add_option("--sd", a->sd, "with --plan: the sd of the metric in each group")->check(host::number_in(mission::Limits::above(0)));
   sub->add_option("--power", a->power, "with --plan: the power to reach")->check(host::number_in(mission::Limits{0, 1, true, true}))->capture_default_str();
+  auto* slurm = sub->add_flag("--slurm", a->slurm,
+                               "submit the batch as a Slurm job array (sbatch) whose tasks write their rows into --out (a folder "
+                               "every node sees); again: submits only the tasks with missing runs, or collects when none");
+  sub->add_option("--partition", a->s.partition, "with --slurm: the partition (sbatch --partition; default: the cluster's)")->needs(slurm);
+  sub->add_option("--array-limit", a->s.array_limit, "with --slurm: at most K tasks at once (sbatch --array=...%K)")
+      ->check(host::whole_number_in(mission::Limits::between(1, 100000)))
+      ->needs(slurm);
+  sub->add_option("--chunk", a->s.chunk, "runs per array task (with --slurm and --task)")
+      ->check(host::whole_number_in(mission::Limits::between(1, 1000000)))
+      ->capture_default_str();
+  sub->add_flag("--wait", a->s.wait, "with --slurm: wait for the job to end (squeue each second), then collect")->needs(slurm);
+  auto* task = sub->add_option("--task", a->task,
+                               "run only array task I's share (runs I*chunk .. I*chunk+chunk-1, finished ones skipped) and no summary; "
+                               "the job script runs this")
+                   ->check(host::whole_number_in(mission::Limits::between(0, 1000000)))
+                   ->excludes(slurm);
+  sub->add_flag("--collect", a->collect, "run nothing: write runs.csv and the summary when every run has its row, else name the missing runs (exit 1)")
+      ->excludes(slurm)
+      ->excludes(task);
   sub->footer(
       "Writes <out>/runs/<group>-<i>/ per run, runs.csv and runs.json (group, index, seed, every drawn value,\n"
       "every metric), summary.md (per metric and group: n, mean, sd, % change vs control, 95% CI of the\n"
@@ -79,7 +102,11 @@ void add_batch(CLI::App& app, int& exit_code) {
       "  forehand batch missions/experiments/batch6.yaml --runs 4 --jobs 2   # a quick look\n"
       "  forehand batch missions/experiments/batch6.yaml --plan --pilot batches/batch6-pilot\n"
       "  forehand batch missions/experiments/batch6.yaml --plan --effect 0.2 --sd 0.4   # stated effect and sd\n"
-      "Exit codes: 0 ok, 1 some runs failed (rerun to retry them), 2 bad experiment or arguments.");
+      "On a Slurm cluster (README.md, \"Batches on a Slurm cluster\"), --out on the shared filesystem:\n"
+      "  forehand batch missions/experiments/batch6.yaml --slurm --chunk 10 --array-limit 50 --out /shared/batch6\n"
+      "  forehand batch missions/experiments/batch6.yaml --collect --out /shared/batch6\n"
+      "Exit codes: 0 ok, 1 some runs failed or are missing (rerun to retry them), 2 bad experiment or arguments,\n"
+      "or (--slurm) this batch's previous job is still queued or running.");
   sub->callback([a, &exit_code] {
     tools::Experiment e;
     try {
@@ -98,6 +125,11 @@ void add_batch(CLI::App& app, int& exit_code) {
       exit_code = kUsage;
       return;
     }
+    if (a->collect && a->jobs != 1) {
+      std::cerr << "forehand batch: --collect runs nothing; --jobs is not an option of it\n";
+      exit_code = kUsage;
+      return;
+    }
     tools::BatchOptions o;
     o.runs = a->runs;
     o.jobs = a->jobs;
@@ -106,7 +138,16 @@ void add_batch(CLI::App& app, int& exit_code) {
     o.drop_logs = a->drop_logs;
     host::parse_bus_kind(a->bus, o.bus);
     try {
-      exit_code = tools::run_batch(e, o);
+      if (a->task) {
+        const auto plan = tools::plan_runs(e, o.runs);
+        o.share = tools::task_share(plan.size(), a->s.chunk, *a->task);
+      }
+      if (a->slurm) exit_code = tools::submit_slurm(e, o, a->s);
+      else if (a->collect) exit_code = tools::collect_batch(e, o);
+      else exit_code = tools::run_batch(e, o);
+    } catch (const std::invalid_argument& ex) {
+      std::cerr << "forehand batch: " << ex.what() << "\n";
+      exit_code = kUsage;
     } catch (const mission::ConfigError& ex) {
       std::cerr << "forehand: " << ex.what() << "\n";
       exit_code = kUsage;
