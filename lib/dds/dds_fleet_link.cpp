@@ -3,6 +3,7 @@
 #include <dds/dds.h>
 
 #include <array>
+#include <cctype>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
@@ -87,11 +88,17 @@ std::string text(const char* s) { return s ? std::string(s) : std::string(); }
 
 }  // namespace
 
-std::string localhost_config(const std::vector<std::string>& peers) {
+std::string localhost_config(const std::vector<std::string>& peers, const std::string& interface) {
   std::string p = "<Peer Address=\"127.0.0.1\"/>";
   for (const auto& a : peers) p += "<Peer Address=\"" + a + "\"/>";
-  // With peers on other machines the real interface is needed; without, loopback only.
-  const std::string iface = peers.empty() ? "<NetworkInterface name=\"lo\"/>" : "<NetworkInterface autodetermine=\"true\"/>";
+  // With peers on other machines the real interface is needed (the mission's dds_interface, an
+  // address when it starts with a digit, else Cyclone's choice); without, loopback only.
+  std::string iface = "<NetworkInterface name=\"lo\"/>";
+  if (!peers.empty() && interface.empty()) iface = "<NetworkInterface autodetermine=\"true\"/>";
+  if (!peers.empty() && !interface.empty()) {
+    const bool address = std::isdigit(static_cast<unsigned char>(interface[0])) != 0;
+    iface = std::string("<NetworkInterface ") + (address ? "address" : "name") + "=\"" + interface + "\"/>";
+  }
   return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General>"
          "<Interfaces>" + iface + "</Interfaces><AllowMulticast>false</AllowMulticast>"
          "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
@@ -233,7 +240,7 @@ DdsOptions mission_options(const mission::Mission& m, const std::string& node) {
   std::string p;
   while (std::getline(ss, p, ','))
     if (!p.empty()) peers.push_back(p);
-  if (!peers.empty()) o.config = localhost_config(peers);
+  if (!peers.empty()) o.config = localhost_config(peers, m.dds_interface);
   return o;
 }
 }  // namespace

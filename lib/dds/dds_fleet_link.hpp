@@ -22,7 +22,7 @@ struct DdsOptions {
 
 /// The localhost-only Cyclone configuration of PLATFORM.md (0 packets leave the host), with
 /// `peers` added as unicast discovery peers to span machines.
-std::string localhost_config(const std::vector<std::string>& peers = {});
+std::string localhost_config(const std::vector<std::string>& peers = {}, const std::string& interface = "");
 
 class DdsFleetLink : public app::FleetLink {
  public:

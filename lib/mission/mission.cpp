@@ -1,6 +1,8 @@
 #include "mission/mission.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <string_view>
@@ -76,6 +78,18 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
   if (!valid_multicast_group(m.multicast_group)) {
     top.fail(root["multicast_group"], "multicast_group", "'" + m.multicast_group + "' is not an IPv4 multicast address",
              "a dotted address in 224.0.0.0 - 239.255.255.255, e.g. 239.255.76.67");
+  }
+  const auto bad_char = [](const std::string& t, const char* extra) {
+    return std::any_of(t.begin(), t.end(), [extra](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && !std::strchr(extra, c); });
+  };
+  if (bad_char(m.dds_peers, ".:-,[]")) {
+    top.fail(root["dds_peers"], "dds_peers", "'" + m.dds_peers + "' is not a list of addresses", "comma-separated host names or IP addresses, e.g. 10.0.0.2,10.0.0.3");
+  }
+  if (bad_char(m.dds_interface, ".:-_")) {
+    top.fail(root["dds_interface"], "dds_interface", "'" + m.dds_interface + "' is not an interface name or address", "e.g. eth0 or 10.0.0.2");
+  }
+  if (!m.dds_interface.empty() && m.dds_peers.empty()) {
+    top.fail(root["dds_interface"], "dds_interface", "dds_interface without dds_peers (without peers DDS stays on lo)", "give dds_peers too, or drop dds_interface");
   }
   const YAML::Node vessels = top.child("vessels");
   top.child("shoreside");  // claimed here, read by the shoreside apps

@@ -65,6 +65,7 @@ struct Mission {
   std::string multicast_group = "239.255.76.67";
   int dds_domain = 0;             // Cyclone DDS domain id of the run
   std::string dds_peers;          // comma-separated addresses of other machines' groups; "" = this host only
+  std::string dds_interface;      // with dds_peers: the interface DDS uses (name or address); "" = Cyclone's choice
   std::vector<VesselSpec> vessels;
   YAML::Node root;                // the document as read
 
@@ -82,6 +83,7 @@ void visit(V& v, Mission& m) {
   v("multicast_group", m.multicast_group, "LCM udpm multicast group");
   v("dds_domain", m.dds_domain, "Cyclone DDS domain id joining the process groups", Limits::between(0, 230));
   v("dds_peers", m.dds_peers, "comma-separated peer addresses for groups on other machines (\"\" = localhost only)");
+  v("dds_interface", m.dds_interface, "with dds_peers: the network interface DDS uses, a name (eth0) or an address (\"\" = Cyclone's choice)");
 }
 
 /// Reads and checks a mission file: YAML syntax, unknown keys, types, ranges, duplicate vessel

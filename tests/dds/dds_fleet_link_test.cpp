@@ -42,6 +42,18 @@ std::vector<app::Envelope> exchange(DdsFleetLink& from, DdsFleetLink& to, const 
   return got;
 }
 
+TEST(DdsConfig, LoopbackOnlyWithoutPeersAndTheGivenInterfaceWithThem) {
+  const std::string local = localhost_config();
+  EXPECT_NE(local.find("<NetworkInterface name=\"lo\"/>"), std::string::npos) << local;
+  EXPECT_NE(local.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos) << local;
+  const std::string auto_iface = localhost_config({"10.0.0.2", "10.0.0.3"});
+  EXPECT_NE(auto_iface.find("<NetworkInterface autodetermine=\"true\"/>"), std::string::npos) << auto_iface;
+  EXPECT_NE(auto_iface.find("<Peer Address=\"10.0.0.2\"/><Peer Address=\"10.0.0.3\"/>"), std::string::npos) << auto_iface;
+  EXPECT_NE(localhost_config({"10.0.0.2"}, "eth1").find("<NetworkInterface name=\"eth1\"/>"), std::string::npos);
+  EXPECT_NE(localhost_config({"10.0.0.2"}, "10.0.0.1").find("<NetworkInterface address=\"10.0.0.1\"/>"), std::string::npos);
+  EXPECT_NE(localhost_config({}, "eth1").find("<NetworkInterface name=\"lo\"/>"), std::string::npos);  // no peers: lo whatever
+}
+
 TEST(DdsFleetLink, EnvelopeCrossesBetweenParticipantsUnchanged) {
   const std::string m = unique_mission("cross");
   DdsFleetLink vessel(opts(m, "henry"));

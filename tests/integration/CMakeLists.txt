@@ -25,10 +25,15 @@ set_tests_properties(integration.viewer PROPERTIES
 add_executable(forehand-garble garble.cpp)
 target_link_libraries(forehand-garble PRIVATE forehand_core lcm::lcm)
 
-# Beyond one machine (issue 17). slurm: a one-node Slurm cluster the test starts and stops itself,
+# Beyond one machine (issue 17). multihost: four network namespaces joined by a bridge, one launch
+# group per namespace, a link cut and restored (unshare -rn: no root needed). slurm: a one-node Slurm cluster the test starts and stops itself,
 # in its own network namespace; needs root for slurmd (CI runs as root on this machine kind) and
 # skips (77) without it.
 add_test(NAME integration.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm.sh)
 set_tests_properties(integration.slurm PROPERTIES
   ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
   TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+add_test(NAME integration.multihost COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost.sh)
+set_tests_properties(integration.multihost PROPERTIES
+  ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300 RUN_SERIAL TRUE)

@@ -22,6 +22,7 @@ struct RunArgs {
   bool quiet = false;
   std::vector<std::string> only;
   double listen = 1.5;  // launch: wall seconds of the isolation check (0: none)
+  double wall0 = 0;     // launch: the shared epoch of mission time 0 (0: 1 s from now)
   std::string bus = "local";  // run: the in-process bus
 };
 
@@ -85,6 +86,10 @@ void add_launch(CLI::App& app, int& exit_code) {
   add_common(sub, *a);
   sub->add_option("--warp", a->warp, "time warp (default: the mission's warp)")->check(host::number_in(mission::Limits::between(0.01, 1000)));
   sub->add_option("--only", a->only, "start only these groups (shoreside and/or vessel names), e.g. to spread a mission over machines");
+  sub->add_option("--wall0", a->wall0,
+                  "wall-clock epoch seconds (UTC, as date +%s.%N) of mission time 0, the same on every machine of a mission "
+                  "spread with --only (clocks kept in sync, e.g. by NTP; default: 1 s from now)")
+      ->check(host::number_in(mission::Limits::above(0)));
   sub->add_option("--listen", a->listen,
                   "wall seconds to listen on each bus and on the DDS partition for another mission before starting (0: no check)")
       ->capture_default_str()
@@ -97,6 +102,8 @@ void add_launch(CLI::App& app, int& exit_code) {
       "and refuses to start when another mission, another file with this id, or a running copy of one of its\n"
       "groups is there: two missions on one bus or in one partition mix their vessels.\n"
       "Example:\n  forehand launch missions/alpha.yaml --warp 10 --duration 600\n"
+      "  forehand launch missions/fleet/hosts.yaml --only alder --wall0 1797580800   # one group of a fleet across\n"
+      "                                                    # machines (missions/fleet/README.md, \"one vessel per computer\")\n"
       "Exit codes: 0 ok, 1 an app died, 2 bad mission or arguments, or another mission is on its buses or\n"
       "partition, 3 LCM multicast unavailable.");
   sub->callback([a, &exit_code] {
@@ -148,6 +155,7 @@ void add_launch(CLI::App& app, int& exit_code) {
     opt.bin_dir = tools::executable_dir();
     opt.quiet = a->quiet;
     opt.only = a->only;
+    opt.wall0 = a->wall0;
     nlohmann::json s;
     exit_code = tools::launch(*m, a->mission, *dir, opt, &s);
     if (!s.is_null()) std::cout << tools::format_report(s) << "Run directory: " << dir->root.string() << "\n";

@@ -170,7 +170,8 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
 
   // Mission time 0 a little in the future: every app is up and subscribed when it starts.
-  const double wall0 = clock::WarpClock::wall_now() + 1.0;
+  // Launches on other machines share the epoch they are given.
+  const double wall0 = opt.wall0 > 0 ? opt.wall0 : clock::WarpClock::wall_now() + 1.0;
   clock::WarpClock clk{0, wall0, m.warp};
   char wall0_text[64];
   std::snprintf(wall0_text, sizeof wall0_text, "%.6f", wall0);

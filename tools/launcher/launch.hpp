@@ -19,6 +19,10 @@ struct LaunchOptions {
   /// Groups to start ("shoreside" or vessel names); empty = every group. Loggers run for the
   /// started groups' communities only, so groups can run on different machines.
   std::vector<std::string> only;
+  /// Wall-clock epoch seconds of mission time 0; 0 = one second from now. Launches of one
+  /// mission on several machines pass the same value (and keep their clocks in sync, e.g. NTP),
+  /// so every host's apps agree on mission time.
+  double wall0 = 0;
 };
 
 /// Runs the mission until its duration, SIGINT or SIGTERM; stops every process it started;

@@ -85,7 +85,26 @@ INSTANTIATE_TEST_SUITE_P(
                 "vessels:\n"
                 "  - name: a\n",
                 2, "nmae", "unknown key",
-                "name, id, duration, seed, warp, shoreside_port, multicast_group, dds_domain, dds_peers, vessels, shoreside"},
+                "name, id, duration, seed, warp, shoreside_port, multicast_group, dds_domain, dds_peers, dds_interface, vessels, shoreside"},
+        BadCase{"dds_interface_not_a_name", Stage::parse,
+                "name: t\n"
+                "dds_peers: 10.0.0.2\n"
+                "dds_interface: \"eth0\\\"/>\"\n"
+                "vessels:\n"
+                "  - name: a\n",
+                3, "dds_interface", "'eth0\"/>' is not an interface name or address", "e.g. eth0 or 10.0.0.2"},
+        BadCase{"dds_interface_without_peers", Stage::parse,
+                "name: t\n"
+                "dds_interface: eth0\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "dds_interface", "dds_interface without dds_peers (without peers DDS stays on lo)", "give dds_peers too, or drop dds_interface"},
+        BadCase{"dds_peers_not_addresses", Stage::parse,
+                "name: t\n"
+                "dds_peers: \"10.0.0.2 10.0.0.3\"\n"
+                "vessels:\n"
+                "  - name: a\n",
+                2, "dds_peers", "'10.0.0.2 10.0.0.3' is not a list of addresses", "comma-separated host names or IP addresses, e.g. 10.0.0.2,10.0.0.3"},
         BadCase{"unknown_sim_key", Stage::validate,
                 "name: t\n"
                 "vessels:\n"
