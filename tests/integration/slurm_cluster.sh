@@ -44,6 +44,9 @@ SelectTypeParameters=CR_Core
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 ReturnToService=2
+# Jobs keep the nice value of the sbatch that submitted them (the default would give them slurmd's
+# priority): a batch niced on a shared machine stays niced, and compares fairly with the local runner.
+PropagatePrioProcess=1
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
