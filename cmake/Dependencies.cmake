@@ -7,6 +7,9 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Beast (HTTP + WebSocket) for the viewer, header-only
 find_package(CycloneDDS 0.10 REQUIRED)
+# GeographicLib (libgeographiclib-dev) ships its find module outside CMake's default module path.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 # LCM 1.3.1 ships no CMake package and its lcm.pc needs glib's .pc (PLATFORM.md).
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)

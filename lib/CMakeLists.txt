@@ -1,7 +1,7 @@
 # forehand_core: math and configuration, free of any transport (no LCM, no DDS).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
   geom/*.cpp marine/*.cpp ivp/*.cpp mission/*.cpp clock/*.cpp waypoint/*.cpp util/*.cpp
-  fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp contacts/*.cpp stats/*.cpp)
+  fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp contacts/*.cpp stats/*.cpp ais/*.cpp)
 add_library(forehand_core STATIC ${CORE_SOURCES})
 # The helm's per-cell loops (CPA grids and their grading, ZAIC peaks) are selects between values computed
 # unconditionally; GCC vectorises them only when it may ignore floating-point trap flags.
@@ -10,6 +10,9 @@ set_source_files_properties(cpa/cpa.cpp ivp/zaic_peak.cpp colregs/objective.cpp 
 target_include_directories(forehand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Boost::headers for Boost.Math (header-only): the t, non-central t and binomial distributions in lib/stats.
 target_link_libraries(forehand_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
+# GeographicLib (Debian libgeographiclib-dev) for lib/ais's local frame.
+target_include_directories(forehand_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(forehand_core PUBLIC ${GeographicLib_LIBRARIES})
 
 # forehand_runtime: the app model and the two hosts (LCM udpm / memq), log reading and writing.
 file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS app/*.cpp host/*.cpp log/*.cpp)
