@@ -27,7 +27,7 @@ target_link_libraries(forehand_web_server PUBLIC Boost::boost Threads::Threads)
 
 add_executable(forehand-shore-bridge bridge/main.cpp)
 target_link_libraries(forehand-shore-bridge PRIVATE forehand_shoreside forehand_dds)
-foreach(app comms collisions script)
+foreach(app comms collisions script ais)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/main.cpp)
     add_executable(forehand-${app} ${app}/main.cpp)
     target_link_libraries(forehand-${app} PRIVATE forehand_shoreside)

@@ -1,6 +1,7 @@
 #include "shoreside/shoreside_apps.hpp"
 
 #include "mission/yaml_fields.hpp"
+#include "shoreside/ais/ais_app.hpp"
 #include "shoreside/bridge/shore_bridge_app.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
 #include "shoreside/comms/comms_app.hpp"
@@ -29,11 +30,13 @@ void validate_shoreside(const mission::Mission& m) {
   for (const auto* info : shoreside_apps()) info->make(m, spec);
   viewer_settings(m);
   read_script(m);
+  read_traffic_config(m);
 }
 
 std::vector<const app::AppInfo*> mission_shoreside_apps(const mission::Mission& m) {
   std::vector<const app::AppInfo*> apps = shoreside_apps();
   if (!read_script(m).empty()) apps.push_back(&ScriptApp::info());
+  if (read_traffic_config(m).present) apps.push_back(&AisApp::info());
   return apps;
 }
 

@@ -9,8 +9,8 @@ namespace forehand::shoreside {
 /// The apps of the shoreside process group, in the in-process host's iteration order.
 const std::vector<const app::AppInfo*>& shoreside_apps();
 
-/// The shoreside apps both hosts run for `m`: shoreside_apps(), and the script app when the
-/// mission has a script: list (the same on both hosts, so a scripted mission runs alike).
+/// The shoreside apps both hosts run for `m`: shoreside_apps(), the script app when the
+/// mission has a script: list, the AIS replay when it has a traffic: block (the same on both hosts, so a scripted mission runs alike).
 std::vector<const app::AppInfo*> mission_shoreside_apps(const mission::Mission& m);
 
 /// The shoreside apps `forehand launch` starts for `m`: mission_shoreside_apps(), and the viewer when

@@ -80,6 +80,14 @@ Mission from_node(const YAML::Node& root, const std::string& file) {
   const YAML::Node vessels = top.child("vessels");
   top.child("shoreside");  // claimed here, read by the shoreside apps
   top.child("script");     // claimed here, read by the script app (shoreside/script)
+  top.child("traffic");    // claimed here, read by the AIS replay app (shoreside/ais)
+  if (const YAML::Node o = top.child("origin"); o && !o.IsNull()) {
+    GeoOrigin g;
+    read_block(o, file, "origin", g);
+    YamlReader r(o, file, "origin");
+    if (!o["lat"] || !o["lon"]) r.fail(o, "", "an origin needs both lat and lon", "origin: {lat: 55.68, lon: 12.60}");
+    m.origin = g;
+  }
   top.finish();
   if (!vessels || !vessels.IsSequence() || vessels.size() == 0) {
     top.fail(vessels, "vessels", "a mission needs at least one vessel", "a list of vessel mappings");

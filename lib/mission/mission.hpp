@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,19 @@ void visit(V& v, VesselSpec& s) {
   v("port", s.port, "LCM udpm port of the vessel's community", Limits::between(1024, 65535));
 }
 
+/// The mission's geodetic origin (MOOS's LatOrigin / LongOrigin): local x east, y north metres
+/// are about this point wherever the mission meets latitudes and longitudes (recorded AIS traffic).
+struct GeoOrigin {
+  double lat = 0;  // degrees, [-90, 90]
+  double lon = 0;  // degrees, [-180, 180]
+};
+
+template <class V>
+void visit(V& v, GeoOrigin& o) {
+  v("lat", o.lat, "latitude of local (0, 0), degrees (MOOS LatOrigin)", Limits::between(-90, 90));
+  v("lon", o.lon, "longitude of local (0, 0), degrees (MOOS LongOrigin)", Limits::between(-180, 180));
+}
+
 struct Mission {
   std::string file;               // where it was read from
   std::string name;               // mission name (defaults to the file's stem)
@@ -66,6 +80,7 @@ struct Mission {
   int dds_domain = 0;             // Cyclone DDS domain id of the run
   std::string dds_peers;          // comma-separated addresses of other machines' groups; "" = this host only
   std::vector<VesselSpec> vessels;
+  std::optional<GeoOrigin> origin;  // the origin: block; absent when the mission has none
   YAML::Node root;                // the document as read
 
   const VesselSpec* find(const std::string& vessel) const;

@@ -1,6 +1,6 @@
 # Integration tests: the real executables, real LCM udpm buses (each test that uses udpm in its
 # own network namespace), real log files.
-foreach(script app_cli bad_input determinism both_hosts commands no_route fleet garbled comms_range isolation faults lifetime stop status_dead_apps mission_mixing readme_samples encounters colregs batch_jobs batch_resume batch_bad_input script)
+foreach(script app_cli bad_input determinism both_hosts commands no_route fleet garbled comms_range isolation faults lifetime stop status_dead_apps mission_mixing readme_samples encounters colregs batch_jobs batch_resume batch_bad_input script ais)
   add_test(NAME integration.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(integration.${script} PROPERTIES
     ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"

@@ -17,6 +17,7 @@ void add_batch(CLI::App& app, int& exit_code);
 void add_stop(CLI::App& app, int& exit_code);
 void add_log(CLI::App& app, int& exit_code);
 void add_mission(CLI::App& app, int& exit_code);
+void add_ais(CLI::App& app, int& exit_code);
 
 /// Exit codes shared by every subcommand.
 inline constexpr int kOk = 0;
