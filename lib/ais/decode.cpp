@@ -61,17 +61,23 @@ void need(const Payload& p, size_t bits, int type) {
   }
 }
 
+// Class A (types 1-3) and class B (18, 19) positions carry the same fields from speed to the
+// time stamp, class B 4 bits earlier (no status and rate of turn, 8 reserved bits instead).
+void position_fields(const Payload& p, Message& m, size_t sog_bit) {
+  m.sog_knots = sog_of(p.u(sog_bit, 10));
+  m.position_accuracy = p.u(sog_bit + 10, 1) != 0;
+  m.lon_deg = lon_of(p.s(sog_bit + 11, 28), 600000.0, kLonNa);
+  m.lat_deg = lat_of(p.s(sog_bit + 39, 27), 600000.0, kLatNa);
+  m.cog_deg = cog_of(p.u(sog_bit + 66, 12));
+  m.heading_deg = heading_of(p.u(sog_bit + 78, 9));
+  m.utc_second = second_of(p.u(sog_bit + 87, 6));
+}
+
 void class_a_position(const Payload& p, Message& m) {
   need(p, 168, m.type);
   m.nav_status = status_of(p.u(38, 4));
   m.rot_deg_min = rot_of(p.s(42, 8));
-  m.sog_knots = sog_of(p.u(50, 10));
-  m.position_accuracy = p.u(60, 1) != 0;
-  m.lon_deg = lon_of(p.s(61, 28), 600000.0, kLonNa);
-  m.lat_deg = lat_of(p.s(89, 27), 600000.0, kLatNa);
-  m.cog_deg = cog_of(p.u(116, 12));
-  m.heading_deg = heading_of(p.u(128, 9));
-  m.utc_second = second_of(p.u(137, 6));
+  position_fields(p, m, 50);
 }
 
 void static_voyage(const Payload& p, Message& m) {
@@ -87,17 +93,6 @@ void static_voyage(const Payload& p, Message& m) {
   const uint32_t draught = p.u(294, 8);
   if (draught != 0) m.draught_m = draught / 10.0;
   m.destination = p.text(302, 20);
-}
-
-// Types 18 and 19 share their first 139 bits.
-void class_b_position(const Payload& p, Message& m) {
-  m.sog_knots = sog_of(p.u(46, 10));
-  m.position_accuracy = p.u(56, 1) != 0;
-  m.lon_deg = lon_of(p.s(57, 28), 600000.0, kLonNa);
-  m.lat_deg = lat_of(p.s(85, 27), 600000.0, kLatNa);
-  m.cog_deg = cog_of(p.u(112, 12));
-  m.heading_deg = heading_of(p.u(124, 9));
-  m.utc_second = second_of(p.u(133, 6));
 }
 
 void class_b_static(const Payload& p, Message& m) {
@@ -145,10 +140,10 @@ Message decode(const Payload& p) {
   switch (m.type) {
     case 1: case 2: case 3: class_a_position(p, m); break;
     case 5: static_voyage(p, m); break;
-    case 18: need(p, 168, 18); class_b_position(p, m); break;
+    case 18: need(p, 168, 18); position_fields(p, m, 46); break;
     case 19:
       need(p, 312, 19);
-      class_b_position(p, m);
+      position_fields(p, m, 46);  // types 18 and 19 share their first 139 bits
       m.name = p.text(143, 20);
       m.ship_type = ship_type_of(p.u(263, 8));
       size_of(m, p.u(271, 9), p.u(280, 9), p.u(289, 6), p.u(295, 6));

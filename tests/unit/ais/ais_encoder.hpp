@@ -85,6 +85,27 @@ struct Ship {
   int part = 0;  // type 24
 };
 
+inline void size(Bits& b, const Ship& s) {
+  b.u(static_cast<uint64_t>(s.bow), 9);
+  b.u(static_cast<uint64_t>(s.stern), 9);
+  b.u(static_cast<uint64_t>(s.port), 6);
+  b.u(static_cast<uint64_t>(s.stbd), 6);
+}
+inline void type_and_size(Bits& b, const Ship& s) {
+  b.u(static_cast<uint64_t>(s.ship_type), 8);
+  size(b, s);
+}
+// Speed to time stamp: the same in class A and class B position reports.
+inline void position(Bits& b, const Ship& s) {
+  b.u(raw_tenths(s.sog, 1023), 10);
+  b.u(1, 1);
+  b.s(raw_lon(s.lon), 28);
+  b.s(raw_lat(s.lat), 27);
+  b.u(raw_tenths(s.cog, 3600), 12);
+  b.u(raw_whole(s.heading, 511), 9);
+  b.u(static_cast<uint64_t>(s.second), 6);
+}
+
 inline Bits encode(const Ship& s) {
   Bits b;
   b.u(static_cast<uint64_t>(s.type), 6);
@@ -94,13 +115,7 @@ inline Bits encode(const Ship& s) {
     case 1: case 2: case 3:
       b.u(static_cast<uint64_t>(s.status), 4);
       b.s(-128, 8);  // rate of turn not available
-      b.u(raw_tenths(s.sog, 1023), 10);
-      b.u(1, 1);
-      b.s(raw_lon(s.lon), 28);
-      b.s(raw_lat(s.lat), 27);
-      b.u(raw_tenths(s.cog, 3600), 12);
-      b.u(raw_whole(s.heading, 511), 9);
-      b.u(static_cast<uint64_t>(s.second), 6);
+      position(b, s);
       b.u(0, 2);
       b.u(0, 3);
       b.u(0, 1);
@@ -111,11 +126,7 @@ inline Bits encode(const Ship& s) {
       b.u(s.imo, 30);
       b.text(s.callsign, 7);
       b.text(s.name, 20);
-      b.u(static_cast<uint64_t>(s.ship_type), 8);
-      b.u(static_cast<uint64_t>(s.bow), 9);
-      b.u(static_cast<uint64_t>(s.stern), 9);
-      b.u(static_cast<uint64_t>(s.port), 6);
-      b.u(static_cast<uint64_t>(s.stbd), 6);
+      type_and_size(b, s);
       b.u(1, 4);
       b.u(12, 4);
       b.u(24, 5);
@@ -128,13 +139,7 @@ inline Bits encode(const Ship& s) {
       break;
     case 18: case 19:
       b.u(0, 8);
-      b.u(raw_tenths(s.sog, 1023), 10);
-      b.u(1, 1);
-      b.s(raw_lon(s.lon), 28);
-      b.s(raw_lat(s.lat), 27);
-      b.u(raw_tenths(s.cog, 3600), 12);
-      b.u(raw_whole(s.heading, 511), 9);
-      b.u(static_cast<uint64_t>(s.second), 6);
+      position(b, s);
       if (s.type == 18) {
         b.u(0, 2);
         b.u(1, 1);
@@ -145,11 +150,7 @@ inline Bits encode(const Ship& s) {
       } else {
         b.u(0, 4);
         b.text(s.name, 20);
-        b.u(static_cast<uint64_t>(s.ship_type), 8);
-        b.u(static_cast<uint64_t>(s.bow), 9);
-        b.u(static_cast<uint64_t>(s.stern), 9);
-        b.u(static_cast<uint64_t>(s.port), 6);
-        b.u(static_cast<uint64_t>(s.stbd), 6);
+        type_and_size(b, s);
         b.u(1, 4);
         b.u(0, 1);
         b.u(1, 1);
@@ -167,10 +168,7 @@ inline Bits encode(const Ship& s) {
         b.u(1, 4);
         b.u(12345, 20);
         b.text(s.callsign, 7);
-        b.u(static_cast<uint64_t>(s.bow), 9);
-        b.u(static_cast<uint64_t>(s.stern), 9);
-        b.u(static_cast<uint64_t>(s.port), 6);
-        b.u(static_cast<uint64_t>(s.stbd), 6);
+        size(b, s);
         b.u(0, 6);
       }
       break;
