@@ -5,12 +5,7 @@
 #   scripts/ais_screenshot.sh [OUT.png] [MISSION_SECONDS]   default docs/ais_viewer_lane.png, 240 s
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ "${FOREHAND_IN_NETNS:-}" != 1 ]; then
-  scripts/setup.sh apps > /dev/null
-  exec unshare -rn env FOREHAND_IN_NETNS=1 bash "$0" "$@"
-fi
-ip link set lo up
-ip route add 224.0.0.0/4 dev lo
+source scripts/lib/own_netns.sh
 out=${1:-docs/ais_viewer_lane.png}
 at=${2:-240}
 work=$(mktemp -d -p "${TMPDIR:-/tmp}" ais_shot.XXXX)

@@ -7,12 +7,7 @@
 #   scripts/bench_ais_replay.sh [SHIPS] [WARP]     default 1000 ships, warp 10
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ "${FOREHAND_IN_NETNS:-}" != 1 ]; then
-  scripts/setup.sh apps > /dev/null
-  exec unshare -rn env FOREHAND_IN_NETNS=1 bash "$0" "$@"
-fi
-ip link set lo up
-ip route add 224.0.0.0/4 dev lo
+source scripts/lib/own_netns.sh
 ships=${1:-1000}
 warp=${2:-10}
 work=$(mktemp -d -p "${TMPDIR:-/tmp}" ais_bench.XXXX)
