@@ -187,26 +187,29 @@ def row(label, n, r):
 def main():
     bin_dir, src, work = sys.argv[1], sys.argv[2], sys.argv[3]
     seconds = float(sys.argv[4]) if len(sys.argv) > 4 else 20
-    if len(sys.argv) > 5 and sys.argv[5] == "profile":
-        print(f"viewer with the bus traffic of 50 vessels at warp {WARP}, perf over {seconds:.0f} s; "
+    if len(sys.argv) > 5 and sys.argv[5].startswith("profile"):
+        n = int(sys.argv[5][len("profile"):] or 50)
+        print(f"viewer with the bus traffic of {n} vessels at warp {WARP}, perf over {seconds:.0f} s; "
               f"{time.strftime('%Y-%m-%d', time.gmtime())} on {os.cpu_count()} cores (own time by symbol)", flush=True)
-        rows, _ = synthetic(bin_dir, work, 50, seconds, profile=True)
+        rows, _ = synthetic(bin_dir, work, n, seconds, profile=True)
         for pct, sym in rows:
             print(f"  {pct:>7}  {sym}")
         return
     print(f"viewer at warp {WARP}, {seconds:.0f} s of wall time per measurement, one page connected; "
           f"{time.strftime('%Y-%m-%d', time.gmtime())} on {os.cpu_count()} cores", flush=True)
     print(f"{'fleet':<34} {'vessels':>7} {'CPU %core':>10} {'frames/s':>9} {'KiB/s/page':>12} {'snapshot KiB':>13}")
-    five = real_five(bin_dir, src, work, seconds)
-    row("five.yaml, real launch (35 procs)", 5, five)
-    print("    (shoreside log: " + f"{five['bus']['all']:.0f} messages a wall second: " +
-          ", ".join(f"{c} {n:.0f}" for c, n in five["bus"].items() if c != "all") + ")")
+    # The synthetic rows first: right after the real launch's 35 processes stop, the 5-vessel
+    # viewer measured 3.4-5.7 % instead of 0.8-0.9 % (the launch's teardown still loads the machine).
     r, _ = synthetic(bin_dir, work, 5, seconds)
     row("bus traffic of 5 vessels", 5, r)
     r, fps = synthetic(bin_dir, work, 50, seconds, browser_too=True)
     row("bus traffic of 50 vessels", 50, r)
     r, _ = synthetic(bin_dir, work, 50, seconds, comms_range=0)
     row("  the same without relays", 50, r)
+    five = real_five(bin_dir, src, work, seconds)
+    row("five.yaml, real launch (35 procs)", 5, five)
+    print("    (shoreside log: " + f"{five['bus']['all']:.0f} messages a wall second: " +
+          ", ".join(f"{c} {n:.0f}" for c, n in five["bus"].items() if c != "all") + ")")
     print(f"page in headless Chromium, 50 vessels, {fps['points']} trail points: {fps['fps']:.1f} frames/s ({fps['draw']} per frame, "
           "redrawing every frame)")
 

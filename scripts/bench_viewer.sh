@@ -4,6 +4,7 @@
 # the page's frame rate in headless Chromium with 50 vessels and ~10,000 trail points.
 #   scripts/bench_viewer.sh [SECONDS]           wall seconds per measurement (default 20); about 3 minutes
 #   scripts/bench_viewer.sh SECONDS profile     where the 50-vessel viewer's CPU goes (perf, Debian linux-perf)
+#   scripts/bench_viewer.sh SECONDS profileN    the same with the bus traffic of N vessels
 # Runs in a network namespace of its own (LCM udpm over its loopback), like the tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -27,6 +27,17 @@ def fail(msg):
     sys.exit(1)
 
 
+def own_changes(pa, pb, colour, colours):
+    """Pixels of `colour` in one shot and not the other, leaving out those another vessel's colour
+    takes in either: another vessel's trail drawn over (or expiring off) this one's is not this
+    vessel moving."""
+    others = set()
+    for c in colours:
+        if c != colour:
+            others |= pa[c] | pb[c]
+    return len((pa[colour] ^ pb[colour]) - others)
+
+
 def pixels_by_colour(path, colours):
     """{colour: coordinates of the pixels within TOLERANCE of it} for '#rrggbb' colours, one pass."""
     targets = [(c, tuple(int(c[i:i + 2], 16) for i in (1, 3, 5))) for c in colours]
@@ -89,7 +100,7 @@ def live(work, address, abe_sim_pid):
         px1, px2 = pixels_by_colour(shot1, colours.values()), pixels_by_colour(shot2, colours.values())
         for name, colour in colours.items():
             p1, p2 = px1[colour], px2[colour]
-            moved = moved_before[name] = len(p1 ^ p2)
+            moved = moved_before[name] = own_changes(px1, px2, colour, colours.values())
             print(f"  {name} {colour}: {len(p1)} -> {len(p2)} pixels, {moved} changed")
             if len(p1) < 60 or len(p2) < 60:
                 fail(f"{name} ({colour}) barely drawn: {len(p1)} and {len(p2)} pixels")
@@ -138,11 +149,11 @@ def live(work, address, abe_sim_pid):
         st4 = fleet_states(b)
         px3, px4 = pixels_by_colour(shot3, colours.values()), pixels_by_colour(shot4, colours.values())
         for name, colour in colours.items():
-            moved = len(px3[colour] ^ px4[colour])
+            moved = own_changes(px3, px4, colour, colours.values())
             dist = ((st4[name][0] - st3[name][0]) ** 2 + (st4[name][1] - st3[name][1]) ** 2) ** 0.5
             print(f"  after ALLSTOP {name}: {moved} pixels changed (before: {moved_before[name]}), moved {dist:.2f} m")
             if name == "abe":
-                # Another vessel's label or icon passing over abe's trail changes a few of its pixels.
+                # Another vessel's label passing over abe's trail still changes a few of its pixels.
                 if dist > 0.05 or moved > 0.35 * moved_before[name]:
                     fail(f"abe still moves: {dist:.2f} m, {moved} pixels changed against {moved_before[name]} before the ALLSTOP")
             elif dist < 1.0 or moved < 20:

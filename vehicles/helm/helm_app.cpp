@@ -123,15 +123,14 @@ bool HelmApp::apply(const std::string& verb) {
 
 BehaviorUpdate HelmApp::poke(const std::vector<std::string>& args) {
   BehaviorUpdate u = entries_.prepare(args);
-  for (auto& [name, built] : u.rebuilt) {
-    if (!built.fixed.empty()) {
-      auto it = std::find_if(behaviors_.begin(), behaviors_.end(), [&](const auto& b) { return b->name() == name; });
-      if (it == behaviors_.end()) {  // cannot happen for a fixed behavior (only spawned ones retire)
-        u = {};
-        u.detail = "behavior '" + name + "' is not running";
-        break;
-      }
-    }
+  std::string missing;  // cannot happen for a fixed behavior (only spawned ones retire), but never UB
+  for (const auto& [name, built] : u.rebuilt) {
+    const auto running = [&](const auto& b) { return b->name() == name; };
+    if (!built.fixed.empty() && std::none_of(behaviors_.begin(), behaviors_.end(), running)) missing = name;
+  }
+  if (!missing.empty()) {
+    u = {};
+    u.detail = "behavior '" + missing + "' is not running";
   }
   if (u.ok) {
     for (auto& [name, built] : u.rebuilt) {
