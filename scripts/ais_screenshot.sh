@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/own_netns.sh
+source scripts/lib/view_launch.sh
 out=${1:-docs/ais_viewer_lane.png}
 at=${2:-240}
 work=$(mktemp -d -p "${TMPDIR:-/tmp}" ais_shot.XXXX)
@@ -13,12 +14,8 @@ trap 'kill $(jobs -p) 2> /dev/null || true; rm -rf "$work"' EXIT
 export FOREHAND_STATE_DIR="$work/state"
 M=missions/ais/lane.yaml
 build/bin/forehand launch "$M" --duration 1800 --out "$work/run" -q &
-for _ in $(seq 300); do [ -s "$work/run/launch.json" ] && break; sleep 0.1; done
-build/bin/forehand view "$M" --port 0 > "$work/view.txt" 2>&1 &
-for _ in $(seq 100); do grep -q "serving" "$work/view.txt" 2> /dev/null && break; sleep 0.1; done
-address=$(sed -n 's/.* at \(http[^ ]*\)$/\1/p' "$work/view.txt")
-[ -n "$address" ] || { echo "ais_screenshot: the viewer did not start: $(cat "$work/view.txt")" >&2; exit 1; }
-python3 - "$work" "$address" "$out" "$at" "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["wall0"])' "$work/run/launch.json")" <<'PY'
+view_launch ais_screenshot "$M" "$work"
+python3 - "$work" "$address" "$out" "$at" "$wall0" <<'PY'
 import os, sys, time
 sys.path.insert(0, os.path.join(os.getcwd(), "tests", "integration"))
 from webclient import Browser

@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/own_netns.sh
+source scripts/lib/view_launch.sh
 out=${1:-docs/viewer_batch6.png}
 at=${2:-420}
 work=$(mktemp -d -p "${TMPDIR:-/tmp}" viewer_shot.XXXX)
@@ -14,11 +15,8 @@ export FOREHAND_STATE_DIR="$work/state"
 M=missions/thesis/batch6_density.yaml
 build/bin/forehand launch "$M" --duration 3000 --out "$work/run" -q &
 build/bin/forehand deploy "$M" --timeout 10 > /dev/null
-build/bin/forehand view "$M" --port 0 > "$work/view.txt" 2>&1 &
-for _ in $(seq 100); do grep -q "serving" "$work/view.txt" 2> /dev/null && break; sleep 0.1; done
-address=$(sed -n 's/.* at \(http[^ ]*\)$/\1/p' "$work/view.txt")
-[ -n "$address" ] || { echo "viewer_screenshot: the viewer did not start: $(cat "$work/view.txt")" >&2; exit 1; }
-python3 - "$work" "$address" "$out" "$at" "$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["wall0"])' "$work/run/launch.json")" <<'EOF'
+view_launch viewer_screenshot "$M" "$work"
+python3 - "$work" "$address" "$out" "$at" "$wall0" <<'EOF'
 import os, sys, time
 sys.path.insert(0, os.path.join(os.getcwd(), "tests", "integration"))
 from webclient import Browser
