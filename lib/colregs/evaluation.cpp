@@ -34,15 +34,19 @@ std::optional<TrackPoint> at(const std::vector<TrackPoint>& track, double t) {
 }
 
 void check_track(const std::string& name, const std::vector<TrackPoint>& track) {
+  // The message is formatted only for a bad sample: tracks hold every report of a run.
+  const auto bad = [&](size_t i, const char* what) {
+    std::ostringstream os;
+    os << "track of " << name << ", sample " << i << " (t " << track[i].t << "): " << what;
+    return std::invalid_argument(os.str());
+  };
   for (size_t i = 0; i < track.size(); ++i) {
     const TrackPoint& p = track[i];
-    std::ostringstream os;
-    os << "track of " << name << ", sample " << i << " (t " << p.t << "): ";
     if (!std::isfinite(p.t) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading) ||
         !std::isfinite(p.speed)) {
-      throw std::invalid_argument(os.str() + "a value is not finite");
+      throw bad(i, "a value is not finite");
     }
-    if (i > 0 && !(p.t > track[i - 1].t)) throw std::invalid_argument(os.str() + "time not after the previous sample's");
+    if (i > 0 && !(p.t > track[i - 1].t)) throw bad(i, "time not after the previous sample's");
   }
 }
 

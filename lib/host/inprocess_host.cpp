@@ -2,6 +2,7 @@
 
 #include "app/lcm_bus.hpp"
 #include "app/local_bus.hpp"
+#include "log/log_file_writer.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -10,8 +11,6 @@
 #include <memory>
 #include <numeric>
 #include <stdexcept>
-
-#include <stdio_ext.h>
 
 namespace forehand::host {
 
@@ -38,10 +37,7 @@ struct InProcessHost::Community {
   std::string name;
   std::unique_ptr<app::LocalHub> hub;  // BusKind::local
   std::unique_ptr<lcm::LCM> lcm;       // BusKind::memq
-  // The log FILE's stdio buffer, declared first so it outlives the log; not zeroed (no vector),
-  // so a short run's logs touch only the pages they fill.
-  std::unique_ptr<char[]> log_buffer;
-  std::unique_ptr<lcm::LogFile> log;
+  std::unique_ptr<logs::LogFileWriter> log;
   const clock::SteppedClock* clock = nullptr;
   const EventTap* tap = nullptr;
   int64_t events = 0;
@@ -56,13 +52,15 @@ struct InProcessHost::Community {
   void record(const std::string& channel, const void* data, int size) {
     const bool tapped = tap && *tap;
     if (!log && !tapped) return;
-    event.eventnum = events++;
+    const int64_t number = events++;
+    if (log) log->write(number, clock->utime, channel, data, static_cast<int32_t>(size));
+    if (!tapped) return;
+    event.eventnum = number;
     event.timestamp = clock->utime;
     event.channel.assign(channel);
     event.datalen = static_cast<int32_t>(size);
     event.data = const_cast<void*>(data);
-    if (log) log->writeEvent(&event);
-    if (tapped) (*tap)(name, event);
+    (*tap)(name, event);
   }
   void on_any(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     record(channel, rbuf->data, static_cast<int>(rbuf->data_size));
@@ -149,15 +147,8 @@ void InProcessHost::record_logs(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   for (auto& c : communities_) {
     const auto path = (dir / (c->name + ".lcmlog")).string();
-    c->log = std::make_unique<lcm::LogFile>(path, "w");
-    if (!c->log->good()) throw std::runtime_error("cannot write log file " + path);
     // Few large writes instead of one per 4 KiB: a long run logs hundreds of megabytes.
-    const size_t buffer_bytes = log_buffer_bytes(communities_.size());
-    c->log_buffer.reset(new char[buffer_bytes]);
-    std::setvbuf(c->log->getFilePtr(), c->log_buffer.get(), _IOFBF, buffer_bytes);
-    // lcm::LogFile writes an event in seven fwrite calls; only this thread writes the log, so
-    // they need not each take the FILE's lock.
-    __fsetlocking(c->log->getFilePtr(), FSETLOCKING_BYCALLER);
+    c->log = std::make_unique<logs::LogFileWriter>(path, log_buffer_bytes(communities_.size()));
   }
 }
 
@@ -263,7 +254,10 @@ void InProcessHost::run(double until, const std::function<void(double)>& progres
 void InProcessHost::finish() {
   for (auto& s : slots_) s->app->finish(clock_.now());
   drain();
-  for (auto& c : communities_) c->log.reset();
+  for (auto& c : communities_) {
+    if (c->log) c->log->flush();  // here, so a failure is an error of the run and not a line on stderr
+    c->log.reset();
+  }
 }
 
 }  // namespace forehand::host

@@ -71,12 +71,14 @@ nlohmann::json finished_row(const fs::path& row_file, const PlannedRun& r) {
     o.bus = bus;
     o.lane_vessel = ownship;
     o.lane = lane;
+    std::map<std::string, std::vector<geom::TrackPoint>> nav;
+    o.nav_tracks = &nav;  // the COLREGS evaluation's tracks, without reading the logs back
     o.appcast_period = 30;  // app status every 30 mission s: nobody watches a batch run; the rates in summary.json stay
     const auto s = run_inprocess(r.mission, d, o, [sim_time](double t) {
       std::atomic_ref<double>(*sim_time).store(t, std::memory_order_relaxed);
     });
     nlohmann::json row = make_row(r, s, ownship);
-    add_colregs_metrics(row, dir, ownship);  // from the logs, so before they may be dropped
+    add_colregs_metrics(row, dir, ownship, r.mission, std::move(nav));  // before the logs may be dropped
     write_file_atomically(dir / "row.json", row.dump(1) + "\n");
     if (drop_logs) fs::remove_all(d.logs());  // after the row: a kill in between only leaves logs behind
     rc = 0;

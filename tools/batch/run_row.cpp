@@ -147,8 +147,8 @@ nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& s, const st
   return row;
 }
 
-void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship) {
-  const auto a = colregs::analyse({run_dir.string()}, {ownship, {}});
+namespace {
+void put_colregs_metrics(nlohmann::json& row, const colregs::Analysis& a) {
   auto& m = row["metrics"];
   const auto& t = a.totals;
   const bool ok = a.errors.empty();
@@ -159,6 +159,25 @@ void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_d
       ok && t.stand_on_required ? nlohmann::json(static_cast<double>(t.stand_on_kept) / t.stand_on_required) : nullptr;
   m["colregs_mean_protocol"] = ok && t.encounters ? nlohmann::json(t.mean_protocol) : nullptr;
   m["colregs_mean_score"] = ok && t.encounters ? nlohmann::json(t.mean_score) : nullptr;
+}
+}  // namespace
+
+void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship) {
+  put_colregs_metrics(row, colregs::analyse({run_dir.string()}, {ownship, {}}));
+}
+
+void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship,
+                         const mission::Mission& m, std::map<std::string, std::vector<geom::TrackPoint>> nav_tracks) {
+  colregs::RunTracks tracks;
+  for (auto& [name, track] : nav_tracks) {
+    if (track.empty()) return add_colregs_metrics(row, run_dir, ownship);
+    geom::sort_unique_by_time(track);  // as read_run_tracks does
+    tracks.source[name] = "NAV";
+    tracks.tracks[name] = std::move(track);
+  }
+  if (tracks.tracks.empty()) return add_colregs_metrics(row, run_dir, ownship);
+  tracks.mission = m;
+  put_colregs_metrics(row, colregs::analyse_tracks(run_dir.string(), std::move(tracks), {ownship, {}}));
 }
 
 namespace {

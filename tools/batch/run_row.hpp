@@ -5,9 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "geom/track_point.hpp"
+#include "mission/mission.hpp"
 #include "tools/batch/experiment.hpp"
 
 namespace forehand::tools {
@@ -39,6 +42,12 @@ nlohmann::json make_row(const PlannedRun& run, const nlohmann::json& summary, co
 /// colregs_stand_on_kept_rate, colregs_mean_protocol, colregs_mean_score (null when undefined or the
 /// logs cannot be read).
 void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship);
+
+/// The same, from the run's NAV samples tallied live (RunTally::keep_nav_tracks) and its mission,
+/// without reading the logs back; the same figures (RunRow test). A vessel without samples makes it
+/// read the logs after all (its track then comes from the shoreside's NODE_REPORTs).
+void add_colregs_metrics(nlohmann::json& row, const std::filesystem::path& run_dir, const std::string& ownship,
+                         const mission::Mission& m, std::map<std::string, std::vector<geom::TrackPoint>> nav_tracks);
 
 /// runs.csv: a header and one line per row, columns group, index, seed, the draws, the metrics.
 std::string rows_csv(const std::vector<nlohmann::json>& rows, const Experiment& e);

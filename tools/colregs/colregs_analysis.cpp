@@ -82,50 +82,68 @@ std::vector<std::pair<std::string, std::string>> ignored_pairs(const mission::Mi
   return out;
 }
 
-Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
-  Analysis a;
-  std::vector<eval::Encounter> all;
-  bool ownship_seen = o.ownship.empty();
-  for (const auto& input : inputs) {
-    RunTracks tracks = read_run_tracks(input);
-    a.warnings.insert(a.warnings.end(), tracks.warnings.begin(), tracks.warnings.end());
-    if (!tracks.error.empty()) {
-      a.errors.push_back(tracks.error);
-      continue;
-    }
-    RunResult r;
-    r.run = input;
-    r.source = tracks.source;
-    const mission::Mission* m = tracks.mission ? &*tracks.mission : nullptr;
-    try {
-      if (m) r.ignored_pairs = ignored_pairs(*m);
-    } catch (const std::exception& e) {  // a bad shoreside block: every pair is evaluated
-      a.warnings.push_back(std::string(e.what()) + "; no pair is ignored");
-    }
-    // One evaluation per ownship: each may have its own alert range and CPA thresholds.
-    for (const auto& [name, track] : tracks.tracks) {
-      if (!o.ownship.empty() && name != o.ownship) continue;
-      ownship_seen = true;
-      OwnshipParams op = ownship_params(m, name, o.set, a.warnings);
-      op.params.encounter_ownships = {name};
-      op.params.ignored_pairs = r.ignored_pairs;
-      try {
-        const auto report = eval::evaluate(tracks.tracks, op.params);
-        r.encounters.insert(r.encounters.end(), report.encounters.begin(), report.encounters.end());
-      } catch (const std::invalid_argument& e) {  // thresholds that do not fit together; tracks are clean
-        a.errors.push_back(input + ": " + name + ": " + e.what());
-      }
-      r.ownships.push_back(std::move(op));
-    }
-    std::stable_sort(r.encounters.begin(), r.encounters.end(), [](const eval::Encounter& x, const eval::Encounter& y) {
-      return x.t_alert < y.t_alert;
-    });
-    all.insert(all.end(), r.encounters.begin(), r.encounters.end());
-    a.runs.push_back(std::move(r));
+namespace {
+
+// One run's tracks evaluated into `a` (its run, warnings or error); true when `o.ownship` is one of its vessels.
+bool add_run(Analysis& a, const std::string& input, RunTracks tracks, const Options& o) {
+  a.warnings.insert(a.warnings.end(), tracks.warnings.begin(), tracks.warnings.end());
+  if (!tracks.error.empty()) {
+    a.errors.push_back(tracks.error);
+    return false;
   }
+  bool ownship_seen = false;
+  RunResult r;
+  r.run = input;
+  r.source = tracks.source;
+  const mission::Mission* m = tracks.mission ? &*tracks.mission : nullptr;
+  try {
+    if (m) r.ignored_pairs = ignored_pairs(*m);
+  } catch (const std::exception& e) {  // a bad shoreside block: every pair is evaluated
+    a.warnings.push_back(std::string(e.what()) + "; no pair is ignored");
+  }
+  // One evaluation per ownship: each may have its own alert range and CPA thresholds.
+  for (const auto& [name, track] : tracks.tracks) {
+    if (!o.ownship.empty() && name != o.ownship) continue;
+    ownship_seen = true;
+    OwnshipParams op = ownship_params(m, name, o.set, a.warnings);
+    op.params.encounter_ownships = {name};
+    op.params.ignored_pairs = r.ignored_pairs;
+    try {
+      const auto report = eval::evaluate(tracks.tracks, op.params);
+      r.encounters.insert(r.encounters.end(), report.encounters.begin(), report.encounters.end());
+    } catch (const std::invalid_argument& e) {  // thresholds that do not fit together; tracks are clean
+      a.errors.push_back(input + ": " + name + ": " + e.what());
+    }
+    r.ownships.push_back(std::move(op));
+  }
+  std::stable_sort(r.encounters.begin(), r.encounters.end(), [](const eval::Encounter& x, const eval::Encounter& y) {
+    return x.t_alert < y.t_alert;
+  });
+  a.runs.push_back(std::move(r));
+  return ownship_seen;
+}
+
+Analysis finish(Analysis a, bool ownship_seen, const Options& o) {
   if (!ownship_seen) a.warnings.push_back("--ownship " + o.ownship + ": no such vessel in any run");
+  std::vector<eval::Encounter> all;
+  for (const auto& r : a.runs) all.insert(all.end(), r.encounters.begin(), r.encounters.end());
   a.totals = eval::tally(all);
   return a;
+}
+
+}  // namespace
+
+Analysis analyse(const std::vector<std::string>& inputs, const Options& o) {
+  Analysis a;
+  bool ownship_seen = o.ownship.empty();
+  for (const auto& input : inputs) ownship_seen = add_run(a, input, read_run_tracks(input), o) || ownship_seen;
+  return finish(std::move(a), ownship_seen, o);
+}
+
+Analysis analyse_tracks(const std::string& run, RunTracks tracks, const Options& o) {
+  Analysis a;
+  const bool ownship_seen = add_run(a, run, std::move(tracks), o) || o.ownship.empty();
+  return finish(std::move(a), ownship_seen, o);
 }
 
 int exit_code(const Analysis& a) {

@@ -8,6 +8,7 @@
 
 #include "colregs/evaluation.hpp"
 #include "mission/mission.hpp"
+#include "tools/colregs/colregs_tracks.hpp"
 
 namespace forehand::tools::colregs {
 
@@ -77,6 +78,10 @@ std::vector<std::pair<std::string, std::string>> ignored_pairs(const mission::Mi
 /// Reads and evaluates every input (a run directory). Never throws for bad input: it lands in
 /// errors / warnings.
 Analysis analyse(const std::vector<std::string>& inputs, const Options& o);
+
+/// As analyse() of one run, from tracks already at hand (what read_run_tracks would return for
+/// the run directory `run`): a batch run's NAV tallied live as its logs were written.
+Analysis analyse_tracks(const std::string& run, RunTracks tracks, const Options& o);
 
 /// `forehand encounters`'s codes (alogcd's): 1 an input could not be read, 2 collisions, 3 no
 /// encounters, else 0.

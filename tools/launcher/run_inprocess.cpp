@@ -32,6 +32,7 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   // Summarised as the logs are written: the same events, without reading hundreds of MB back.
   RunTally tally(m);
   if (!opt.lane.empty()) tally.track_lane(opt.lane_vessel, density::ConvexPolygon(opt.lane));
+  if (opt.nav_tracks) tally.keep_nav_tracks();
   h.tap_events([&tally](const std::string& community, const lcm::LogEvent& ev) { tally.add(community, ev); });
   write_mission_as_run(dir, m);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -53,6 +54,7 @@ nlohmann::json run_inprocess(const mission::Mission& m, const RunDir& dir, const
   if (opt.progress && tty) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   nlohmann::json s = tally.summary("inprocess", nlohmann::json::array());
+  if (opt.nav_tracks) *opt.nav_tracks = tally.take_nav_tracks();
   s["wall_s"] = wall;
   s["sim_seconds_per_wall_second"] = wall > 0 ? m.duration / wall : 0.0;
   write_file_atomically(dir.summary(), s.dump(2) + "\n");

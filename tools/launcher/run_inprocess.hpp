@@ -3,10 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "geom/track_point.hpp"
 #include "host/appcast.hpp"
 #include "host/inprocess_host.hpp"
 #include "mission/mission.hpp"
@@ -25,6 +27,8 @@ struct InProcessOptions {
   // Tally this vessel's exposure to the lane polygon (summary.json vessels.VESSEL.lane).
   std::string lane_vessel{};
   std::vector<geom::Vec2> lane{};  // empty: no exposure tally
+  // When given: filled with every vessel's own NAV samples (RunTally::take_nav_tracks).
+  std::map<std::string, std::vector<geom::TrackPoint>>* nav_tracks = nullptr;
 };
 
 /// Runs the whole mission on the in-process host into `dir` and returns its summary (also

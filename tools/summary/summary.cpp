@@ -43,6 +43,8 @@ struct VesselTally {
   std::map<std::string, int64_t> heard;
   double max_heard_range = -1;
   std::optional<density::LaneExposure> lane;  // when the run tracks this vessel's lane exposure
+  bool keep_track = false;                    // RunTally::keep_nav_tracks
+  std::vector<geom::TrackPoint> track;
 };
 
 // How well each app kept its configured rate, from its APPCASTs (the first 5 s are start-up).
@@ -74,6 +76,10 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
     t.speed_sum += n.speed;
     ++t.nav_count;
     t.final = n;
+    // As read_run_tracks keeps a logged NAV: its own, every value finite.
+    if (t.keep_track && std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.heading) && std::isfinite(n.speed)) {
+      t.track.push_back({static_cast<double>(n.utime) * 1e-6, n.x, n.y, n.heading, n.speed});
+    }
     if (t.lane) t.lane->add(static_cast<double>(n.utime) * 1e-6, geom::Vec2(n.x, n.y));
   } else if (ev.channel == "NODE_REPORT") {
     fhmsg::node_report_t r;
@@ -133,6 +139,16 @@ void RunTally::track_lane(const std::string& vessel, density::ConvexPolygon lane
   const auto it = vessels_.find(vessel);
   if (it == vessels_.end()) throw std::invalid_argument("track_lane: no vessel named '" + vessel + "' in the mission");
   it->second->t.lane.emplace(std::move(lane));
+}
+
+void RunTally::keep_nav_tracks() {
+  for (auto& [name, v] : vessels_) v->t.keep_track = true;
+}
+
+std::map<std::string, std::vector<geom::TrackPoint>> RunTally::take_nav_tracks() {
+  std::map<std::string, std::vector<geom::TrackPoint>> out;
+  for (auto& [name, v] : vessels_) out[name] = std::move(v->t.track);
+  return out;
 }
 
 void RunTally::add(const std::string& community, const lcm::LogEvent& ev) {

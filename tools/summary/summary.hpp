@@ -9,8 +9,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "density/lane.hpp"
+#include "geom/track_point.hpp"
 #include "mission/mission.hpp"
 #include "tools/rundir/run_dir.hpp"
 
@@ -29,6 +31,13 @@ class RunTally {
   /// Also tallies `vessel`'s exposure to `lane` from its NAV (density::LaneExposure):
   /// vessels.VESSEL.lane = {"transits", "visits", "time_s", "distance_m"} in the summary. Call before add().
   void track_lane(const std::string& vessel, density::ConvexPolygon lane);
+
+  /// Also keeps every vessel's own NAV samples with finite values, in log order, for
+  /// take_nav_tracks(): a batch evaluates COLREGS from them instead of reading the logs back.
+  void keep_nav_tracks();
+  /// The samples kept since keep_nav_tracks(), per vessel of the mission (empty when it logged
+  /// no NAV); the tally's copy is moved out.
+  std::map<std::string, std::vector<geom::TrackPoint>> take_nav_tracks();
 
   /// One event of `community`'s bus (a vessel or "shoreside"), in its log's order.
   void add(const std::string& community, const lcm::LogEvent& ev);
