@@ -6,7 +6,7 @@
 #   scripts/bench_fleet.sh [warps...]      (default: 5 10 20 30 40 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh > /dev/null
+source scripts/lib/own_netns.sh  # builds the apps; a namespace of its own: no other launch's udpm traffic in the figures
 warps=("$@"); [ ${#warps[@]} -gt 0 ] || warps=(5 10 20 30 40 60)
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
 sed 's/start_deployed: false/start_deployed: true/' missions/fleet/five.yaml > "$out/five.yaml"

@@ -127,9 +127,13 @@ int run_process(app::App& a, const ProcessOptions& opt) {
       std::cerr << "forehand-" << a.kind() << ": waiting on " << opt.url << " failed\n";
       break;
     }
-    if (ready > 0) {
-      while (lcm.handleTimeout(0) > 0) {
-      }
+    // One message per wake: ppoll said LCM's notify pipe is readable, so handle() does not block,
+    // and a queue of several keeps the pipe readable for the next ppoll. (Draining with
+    // handleTimeout(0) cost a select per message and one more per wake; on this VM every
+    // syscall counts: they are most of a live app's CPU.)
+    if (ready > 0 && lcm.handle() < 0) {
+      std::cerr << "forehand-" << a.kind() << ": receiving on " << opt.url << " failed\n";
+      break;
     }
   }
   a.finish(clk.now());
