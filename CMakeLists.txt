@@ -32,7 +32,7 @@ add_subdirectory(tools)
 # scripts/demo.sh builds only this, so a fresh clone reaches the demo in minutes.
 add_custom_target(apps)
 add_dependencies(apps forehand forehand-sim forehand-pid forehand-helm forehand-density forehand-bridge
-                 forehand-shore-bridge forehand-comms forehand-collisions forehand-viewer forehand-script forehand-ais)
+                 forehand-shore-bridge forehand-comms forehand-collisions forehand-viewer forehand-script forehand-ais forehand-logger)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -17,3 +17,7 @@ target_include_directories(forehand_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forehand_tools PUBLIC forehand_apps forehand_shoreside forehand_fleet_page)
 
 add_subdirectory(forehand)
+
+# lcm-logger's job for forehand launch, without liblcm's receive thread (tools/logger/main.cpp).
+add_executable(forehand-logger logger/main.cpp)
+target_link_libraries(forehand-logger PRIVATE forehand_runtime CLI11::CLI11)

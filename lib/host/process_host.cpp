@@ -7,12 +7,13 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <csignal>
 #include <iostream>
 #include <poll.h>
 #include <thread>
 
-#include "app/lcm_bus.hpp"
+#include "app/udpm_bus.hpp"
 #include "host/appcast.hpp"
 #include "log/log_reader.hpp"
 
@@ -75,7 +76,14 @@ int run_process(app::App& a, const ProcessOptions& opt) {
     return kExitBus;
   }
   const clock::WarpClock clk = opt.clock;
-  app::LcmBus bus(lcm, opt.community);
+  std::unique_ptr<app::UdpmBus> receiver;
+  try {
+    receiver = std::make_unique<app::UdpmBus>(lcm, opt.url, opt.community);
+  } catch (const std::exception& e) {
+    std::cerr << "forehand-" << a.kind() << ": " << e.what() << "\n";
+    return kExitBus;
+  }
+  app::UdpmBus& bus = *receiver;
   bus.set_clock([clk] { return clk.now(); });
   a.attach(bus);
   Sender sender = opt.sender;
@@ -100,6 +108,7 @@ int run_process(app::App& a, const ProcessOptions& opt) {
   const double cast_period = appcast_period(clk.warp);
   double next_appcast = std::max(cast_period, std::ceil(now / cast_period) * cast_period);
   stats.last_report_time = std::max(0.0, now);
+  int64_t malformed_reported = 0;
 
   while (!stop_requested()) {
     now = clk.now();
@@ -121,19 +130,22 @@ int run_process(app::App& a, const ProcessOptions& opt) {
     // and LCM's whole-millisecond handleTimeout would lose a tick in three.
     const double wait_s = std::clamp(wake - clock::WarpClock::wall_now(), 0.0, 0.1);  // >= 10 Hz to notice signals
     timespec ts{static_cast<time_t>(wait_s), static_cast<long>((wait_s - std::floor(wait_s)) * 1e9)};
-    pollfd pfd{lcm.getFileno(), POLLIN, 0};
+    pollfd pfd{bus.fd(), POLLIN, 0};
     const int ready = ppoll(&pfd, 1, &ts, nullptr);
     if (ready < 0 && errno != EINTR) {
       std::cerr << "forehand-" << a.kind() << ": waiting on " << opt.url << " failed\n";
       break;
     }
-    // One message per wake: ppoll said LCM's notify pipe is readable, so handle() does not block,
-    // and a queue of several keeps the pipe readable for the next ppoll. (Draining with
-    // handleTimeout(0) cost a select per message and one more per wake; on this VM every
-    // syscall counts: they are most of a live app's CPU.)
-    if (ready > 0 && lcm.handle() < 0) {
-      std::cerr << "forehand-" << a.kind() << ": receiving on " << opt.url << " failed\n";
+    // Every datagram waiting, in a few recvmmsg calls (udpm_bus.hpp): per message this costs a
+    // fraction of liblcm's receive thread and pipe.
+    if (ready > 0 && bus.receive() < 0) {
+      std::cerr << "forehand-" << a.kind() << ": receiving on " << opt.url << " failed: " << std::strerror(errno) << "\n";
       break;
+    }
+    if (bus.datagrams().malformed() > malformed_reported) {
+      std::cerr << "forehand-" << a.kind() << ": " << bus.datagrams().malformed() - malformed_reported << " datagram(s) on "
+                << opt.url << " dropped, not LCM's (last: " << bus.datagrams().last_error() << ")\n";
+      malformed_reported = bus.datagrams().malformed();
     }
   }
   a.finish(clk.now());
