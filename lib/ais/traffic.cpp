@@ -168,6 +168,27 @@ void reproject(Traffic& t, LatLon origin) {
     for (auto& f : tr.fixes) frame.forward({f.lat, f.lon}, f.x, f.y);
 }
 
+Track track_of_poses(std::string name, std::vector<geom::TrackPoint> poses, const LocalFrame& frame) {
+  geom::sort_unique_by_time(poses);
+  Track tr;
+  tr.name = std::move(name);
+  tr.fixes.reserve(poses.size());
+  for (const auto& p : poses) {
+    Fix f;
+    f.t = p.t;
+    f.x = p.x;
+    f.y = p.y;
+    const LatLon ll = frame.reverse(p.x, p.y);
+    f.lat = ll.lat;
+    f.lon = ll.lon;
+    f.sog_mps = p.speed;
+    f.cog_deg = p.heading;
+    f.heading_deg = p.heading;
+    tr.fixes.push_back(f);
+  }
+  return tr;
+}
+
 Traffic load_traffic(const std::string& path, std::optional<LatLon> origin, DecodeStats& stats) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");

@@ -12,6 +12,7 @@
 
 #include "ais/local_frame.hpp"
 #include "ais/recording.hpp"
+#include "geom/track_point.hpp"
 
 namespace forehand::ais {
 
@@ -58,6 +59,11 @@ Traffic load_traffic(const std::string& path, std::optional<LatLon> origin, Deco
 
 /// The same traffic in another frame (positions recomputed from latitude and longitude).
 void reproject(Traffic& t, LatLon origin);
+
+/// A vessel's logged poses (mission seconds, local metres; e.g. a run's node reports) as a track
+/// of `frame`: speed and heading become its SOG, COG and heading, latitude and longitude come from
+/// the frame. The poses are sorted, one per time. MMSI 0: the track is known by `name`.
+Track track_of_poses(std::string name, std::vector<geom::TrackPoint> poses, const LocalFrame& frame);
 
 struct ReplayParams {
   double max_interpolation_gap = 120;  // seconds between two reports still joined by a straight line

@@ -91,6 +91,8 @@ void MoosCollisionDetect::examine_pair(const std::string& a, const std::string& 
   pending_.push_back(std::move(e));
 }
 
+void MoosCollisionDetect::restore(const Event& e) { add_to_totals(totals_, e); }
+
 std::vector<Event> MoosCollisionDetect::take_events() {
   std::vector<Event> out;
   out.swap(pending_);

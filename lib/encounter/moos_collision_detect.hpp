@@ -50,6 +50,8 @@ class MoosCollisionDetect {
   std::vector<Event> take_events();
 
   const Totals& totals() const { return totals_; }
+  /// Adds an event found before a restart to the totals (it is not queued again).
+  void restore(const Event& e);
   const EncounterParams& params() const { return params_; }
   /// 1.5 x encounter_range: beyond it a pair is reset.
   double ignore_range() const { return 1.5 * params_.encounter_range; }

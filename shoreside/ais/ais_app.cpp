@@ -43,6 +43,14 @@ TrafficConfig read_traffic_config(const mission::Mission& m) {
   return c;
 }
 
+std::string recorded_prefix(const mission::Mission& m) {
+  const YAML::Node block = m.root["traffic"];
+  if (!block || block.IsNull()) return "";
+  TrafficConfig c;
+  mission::read_block(block, m.file, "traffic", c);
+  return c.prefix;
+}
+
 ais::Traffic load_mission_traffic(const mission::Mission& m, const TrafficConfig& c, ais::DecodeStats& stats) {
   const YAML::Node block = m.root["traffic"];
   std::optional<ais::LatLon> origin;

@@ -52,6 +52,11 @@ void visit(V& v, TrafficConfig& c) {
 /// time); present == false without one. Throws mission::ConfigError naming the file, line and key.
 TrafficConfig read_traffic_config(const mission::Mission& m);
 
+/// The contacts' name prefix of the mission's traffic: block, "" without one. The block's keys are
+/// checked (mission::ConfigError), its file is not looked for: a run directory's copy of the mission
+/// has none beside it, and a viewer or replay only needs to know the recorded ships by name.
+std::string recorded_prefix(const mission::Mission& m);
+
 /// The replayed traffic of `m` in the mission's frame (the block's file, loaded); throws
 /// mission::ConfigError naming the traffic file's problem at the block's `file` key.
 ais::Traffic load_mission_traffic(const mission::Mission& m, const TrafficConfig& c, ais::DecodeStats& stats);

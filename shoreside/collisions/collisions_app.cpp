@@ -23,6 +23,9 @@ CollisionsConfig resolve(CollisionsConfig c) {
   while (std::getline(ss, g, ','))
     if (!g.empty()) c.params.ignore_groups.push_back(g);
   encounter::validate(c.params);
+  if (c.semantics != "cpa" && c.semantics != "moos") {
+    throw std::invalid_argument("semantics '" + c.semantics + "': allowed cpa (the true CPA between reports) or moos (uFldCollisionDetect's sampled ranges)");
+  }
   return c;
 }
 }  // namespace
@@ -34,12 +37,15 @@ CollisionsConfig collisions_config(const mission::Mission& m) {
                                              "0 <= collision_range <= near_miss_range <= encounter_range"));
 }
 
-CollisionsApp::CollisionsApp(CollisionsConfig config) : App("shoreside"), config_(resolve(config)), detector_(config_.params) {}
+CollisionsApp::CollisionsApp(CollisionsConfig config) : App("shoreside"), config_(resolve(config)), detector_(config_.params) {
+  if (config_.semantics == "moos") moos_.emplace(config_.params);
+}
 
 void CollisionsApp::on_attach(app::Bus& bus) {
   bus.subscribe<fhmsg::node_report_t>("NODE_REPORT", [this](const fhmsg::node_report_t& r) {
     try {
-      detector_.add(to_fleet_report(r));
+      if (moos_) moos_->add(to_fleet_report(r));
+      else detector_.add(to_fleet_report(r));
     } catch (const std::invalid_argument&) {
       ++rejected_;
     }
@@ -54,7 +60,8 @@ bool CollisionsApp::resume(const std::string&, const uint8_t* data, int size) {
   if (m.decode(data, 0, size) != size || !std::isfinite(m.cpa)) return false;
   encounter::Event e{m.a, m.b, m.cpa, static_cast<double>(m.utime) * 1e-6, encounter::EventClass::encounter, m.x, m.y};
   if (!encounter::parse_event_class(m.event_class, e.event_class)) return false;
-  detector_.restore(e);
+  if (moos_) moos_->restore(e);
+  else detector_.restore(e);
   ++resumed_;
   return true;
 }
@@ -65,8 +72,10 @@ void CollisionsApp::iterate(double now) {
   for (const auto& c : conflicts_) {
     if (told_.insert(c.key).second) std::cerr << "forehand-collisions: WARNING: " << fleet::describe(c) << "\n";
   }
-  for (const auto& e : detector_.take_events()) {
-    const auto& t = detector_.totals();
+  // MOOS: one round of sampled ranges per iteration (Iterate), events at the round's time.
+  if (moos_) moos_->examine(now);
+  for (const auto& e : moos_ ? moos_->take_events() : detector_.take_events()) {
+    const auto& t = totals();
     fhmsg::encounter_t m;
     m.utime = clock::to_utime(e.t_cpa);
     m.a = e.a;
@@ -80,17 +89,31 @@ void CollisionsApp::iterate(double now) {
     m.near_misses = t.near_misses.count + t.collisions.count;
     m.collisions = t.collisions.count;
     bus().publish("ENCOUNTER", m);
+    if (moos_ && e.event_class != encounter::EventClass::encounter) {
+      std::ostringstream os;  // UCD_REPORT: posted for near misses and collisions (rank "clear" otherwise)
+      os.setf(std::ios::fixed);
+      os.precision(2);
+      os << "cpa=" << e.cpa << ",vname1=" << e.a << ",vname2=" << e.b << ",rank=" << m.event_class;
+      last_report_ = os.str();
+    }
   }
 }
 
 void CollisionsApp::report(app::Report& out) const {
-  const auto& t = detector_.totals();
+  const auto& t = totals();
   std::ostringstream os;
   os.setf(std::ios::fixed);
   os.precision(1);
   os << "Encounters: " << t.events.count << " (avg " << t.events.mean_cpa() << " m)  Near Misses: "
      << t.near_misses.count + t.collisions.count << "  Collisions: " << t.collisions.count;
   out.lines.push_back(os.str());
+  if (moos_) {
+    // The names uFldCollisionDetect posts, for users who read its appcast.
+    out.lines.push_back("semantics: moos (uFldCollisionDetect: sampled ranges of the latest reports, one round per iteration)");
+    out.lines.push_back("ENCOUNTER_TOTAL = " + std::to_string(t.events.count) + "  NEAR_MISS_TOTAL = " +
+                        std::to_string(t.near_misses.count + t.collisions.count) + "  COLLISION_TOTAL = " + std::to_string(t.collisions.count));
+    if (!last_report_.empty()) out.lines.push_back("UCD_REPORT = " + last_report_);
+  }
   if (t.worst_collision) out.warnings.push_back("collision " + t.worst_collision->a + "/" + t.worst_collision->b);
   if (rejected_) out.warnings.push_back(std::to_string(rejected_) + " invalid node report(s) rejected");
   if (resumed_) out.lines.push_back("totals resumed from the run's log: " + std::to_string(resumed_) + " earlier event(s)");

@@ -1,11 +1,15 @@
 #pragma once
 // forehand-collisions (uFldCollisionDetect): pairwise encounter, near-miss and collision events
-// from every vessel's node reports, with the true CPA between successive reports.
+// from every vessel's node reports, with the true CPA between successive reports (semantics: cpa,
+// the default) or as uFldCollisionDetect counts them (semantics: moos: sampled ranges of the
+// latest reports once per iteration, its pairing and thresholds; lib/encounter/moos_collision_detect).
 
+#include <optional>
 #include <set>
 
 #include "app/app.hpp"
 #include "encounter/encounter_detector.hpp"
+#include "encounter/moos_collision_detect.hpp"
 #include "fleet/sender_tracker.hpp"
 #include "mission/fields.hpp"
 
@@ -15,6 +19,7 @@ struct CollisionsConfig {
   encounter::EncounterParams params;
   std::string ignore_groups;  // comma-separated; a pair is skipped only when both groups are listed
   double rate = 4;            // Hz
+  std::string semantics = "cpa";  // "cpa" | "moos"
 };
 
 template <class V>
@@ -27,6 +32,9 @@ void visit(V& v, CollisionsConfig& c) {
   v("swing_range", c.params.swing_range, "hysteresis between closing and opening, metres", Limits::at_least(0));
   v("max_gap", c.params.max_gap, "reports farther apart than this are not joined, seconds", Limits::above(0));
   v("ignore_groups", c.ignore_groups, "comma-separated groups; pairs with both groups listed are not checked");
+  v("semantics", c.semantics,
+    "cpa: the true CPA between successive reports; moos: as uFldCollisionDetect, the sampled range of the latest reports each iteration",
+    mission::Choices{{"cpa", "moos"}});
 }
 
 /// shoreside.collisions of `m`, checked (mission::ConfigError naming the key), with ignore_groups
@@ -55,8 +63,12 @@ class CollisionsApp : public app::App {
   void on_attach(app::Bus& bus) override;
 
  private:
+  const encounter::Totals& totals() const { return moos_ ? moos_->totals() : detector_.totals(); }
+
   CollisionsConfig config_;
-  encounter::EncounterDetector detector_;
+  encounter::EncounterDetector detector_;         // semantics: cpa
+  std::optional<encounter::MoosCollisionDetect> moos_;  // semantics: moos
+  std::string last_report_;                       // moos: the last UCD_REPORT, as MOOS posts it
   int64_t rejected_ = 0;
   int64_t resumed_ = 0;
   // Two processes sending as one vessel's app at once: that vessel's reports mix two tracks.

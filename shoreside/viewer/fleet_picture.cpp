@@ -1,5 +1,7 @@
 #include "shoreside/viewer/fleet_picture.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "shoreside/viewer/page/page_colours.hpp"
@@ -50,6 +52,34 @@ std::vector<std::string> FleetPicture::vessel_names() const {
   std::vector<std::string> out;
   for (const auto& v : vessels_) out.push_back(v.name);
   return out;
+}
+
+std::vector<std::string> FleetPicture::commandable_names() const {
+  std::vector<std::string> out;
+  for (const auto& v : mission_.vessels) out.push_back(v.name);
+  return out;
+}
+
+bool FleetPicture::in_mission(const std::string& name) const {
+  for (const auto& v : mission_.vessels)
+    if (v.name == name) return true;
+  return false;
+}
+
+std::string FleetPicture::ais_mmsi(const std::string& name) const {
+  const std::string& p = mission_.ais_prefix;
+  if (p.empty() || name.size() <= p.size() || name.compare(0, p.size(), p) != 0) return "";
+  const std::string rest = name.substr(p.size());
+  return std::all_of(rest.begin(), rest.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) ? rest : "";
+}
+
+std::string FleetPicture::why_not_commandable(const std::string& name) const {
+  if (in_mission(name) || !knows_vessel(name)) return "";
+  const std::string mmsi = ais_mmsi(name);
+  if (mmsi.empty()) return "is not a vessel of the mission (no helm of it would answer): it takes no commands";
+  const auto it = mission_.ais_names.find(mmsi);
+  return "is a recorded AIS contact (MMSI " + mmsi + (it != mission_.ais_names.end() ? ", " + it->second : "") +
+         ", replayed by forehand-ais): it takes no commands";
 }
 
 void FleetPicture::add_report(const fhmsg::node_report_t& r) {
@@ -115,10 +145,20 @@ void FleetPicture::add_note(double t, const std::string& text, bool warning) {
 }
 
 json FleetPicture::report_json(const Vessel& v) const {
-  return {{"name", v.name},        {"t", round_to(v.latest.t, 0.01)}, {"x", round_to(v.latest.x, 0.01)},
-          {"y", round_to(v.latest.y, 0.01)}, {"h", round_to(v.latest.h, 0.1)},  {"v", round_to(v.latest.v, 0.01)},
-          {"mode", v.mode},        {"allstop", v.allstop},             {"type", v.type},
-          {"group", v.group},      {"length", v.length},               {"colour", v.colour}};
+  json j = {{"name", v.name},        {"t", round_to(v.latest.t, 0.01)}, {"x", round_to(v.latest.x, 0.01)},
+            {"y", round_to(v.latest.y, 0.01)}, {"h", round_to(v.latest.h, 0.1)},  {"v", round_to(v.latest.v, 0.01)},
+            {"mode", v.mode},        {"allstop", v.allstop},             {"type", v.type},
+            {"group", v.group},      {"length", v.length},               {"colour", v.colour}};
+  if (!in_mission(v.name)) {
+    // No command buttons on the page for it; a recorded ship says what it is.
+    j["commandable"] = false;
+    const std::string mmsi = ais_mmsi(v.name);
+    if (!mmsi.empty()) {
+      const auto it = mission_.ais_names.find(mmsi);
+      j["contact"] = {{"kind", "AIS"}, {"mmsi", mmsi}, {"ship", it != mission_.ais_names.end() ? it->second : ""}};
+    }
+  }
+  return j;
 }
 
 json FleetPicture::vessel_json(const Vessel& v, bool with_trail) const {

@@ -29,7 +29,11 @@ struct PictureMission {
   struct Vessel {
     std::string name, type, group;
   };
-  std::vector<Vessel> vessels;  // mission order: fixes each vessel's colour
+  std::vector<Vessel> vessels;  // mission order: fixes each vessel's colour; the only vessels commands go to
+  /// Recorded AIS ships (forehand-ais): names are this prefix + the MMSI ("" = the mission has no
+  /// traffic: block), with the ships' names by MMSI where the recording gives one.
+  std::string ais_prefix;
+  std::map<std::string, std::string> ais_names;
 };
 
 class FleetPicture {
@@ -58,6 +62,11 @@ class FleetPicture {
   int64_t rejected_reports() const { return rejected_; }
   bool knows_vessel(const std::string& name) const { return index_.count(name) > 0; }
   std::vector<std::string> vessel_names() const;
+  /// The vessels a command can go to: the mission's own (they run a helm that acknowledges).
+  std::vector<std::string> commandable_names() const;
+  /// Why `name` takes no commands ("" when it does, or is unknown): e.g. "is a recorded AIS contact
+  /// (MMSI 219000873, ASTRID): it takes no commands".
+  std::string why_not_commandable(const std::string& name) const;
 
  private:
   struct Pose {
@@ -76,6 +85,9 @@ class FleetPicture {
   void trim_trail(Vessel& v);
   nlohmann::json vessel_json(const Vessel& v, bool with_trail) const;
   nlohmann::json report_json(const Vessel& v) const;
+  bool in_mission(const std::string& name) const;
+  /// The MMSI of a recorded ship's name, or "".
+  std::string ais_mmsi(const std::string& name) const;
   static nlohmann::json visual_json(const fhmsg::visual_t& v);
   static nlohmann::json encounter_json(const fhmsg::encounter_t& e);
   static nlohmann::json appcast_json(const fhmsg::appcast_t& a);

@@ -30,7 +30,8 @@ bool is_string(const json& j, const char* key) { return j.contains(key) && j[key
 
 }  // namespace
 
-ParsedRequest parse_page_request(std::string_view text, const std::string& token, const std::set<std::string>& vessels) {
+ParsedRequest parse_page_request(std::string_view text, const std::string& token, const std::set<std::string>& vessels,
+                                 const std::map<std::string, std::string>& uncommandable) {
   constexpr size_t kMaxFrame = 4096;  // a request is a few dozen bytes
   if (text.size() > kMaxFrame) return refuse("malformed", "frame of " + std::to_string(text.size()) + " bytes; at most 4096");
   const json j = json::parse(text.begin(), text.end(), nullptr, false);
@@ -54,6 +55,9 @@ ParsedRequest parse_page_request(std::string_view text, const std::string& token
     if (!verbs().count(r.verb)) return refuse("unknown command", "unknown verb '" + r.verb + "'; allowed: DEPLOY, RETURN, STATION, ALLSTOP", id);
     if (!is_string(j, "vessel")) return refuse("malformed", "no 'vessel'", id);
     r.vessel = j["vessel"];
+    if (const auto it = uncommandable.find(r.vessel); it != uncommandable.end() && !vessels.count(r.vessel)) {
+      return refuse("not commandable", "'" + r.vessel + "' " + it->second, id);
+    }
     if (r.vessel != "all" && !vessels.count(r.vessel)) return refuse("unknown vessel", "no vessel named '" + r.vessel + "'", id);
     return {r, std::nullopt};
   }

@@ -4,6 +4,7 @@
 // fails gets a reason for the page and a category for the viewer's appcast.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -24,7 +25,7 @@ struct PageRequest {
 
 /// Why a frame was refused: the category is what the appcast counts.
 struct Refusal {
-  std::string category;  // "malformed" | "bad token" | "unknown command" | "unknown vessel" | "bad value"
+  std::string category;  // "malformed" | "bad token" | "unknown command" | "unknown vessel" | "not commandable" | "bad value"
   std::string reason;    // for the page, naming the field
   std::optional<int64_t> id;
 };
@@ -35,7 +36,10 @@ struct ParsedRequest {
 };
 
 /// Reads `{"type":"command","id":N,"token":"...","verb":"ALLSTOP","vessel":"henry"}` or
-/// `{"type":"point","id":N,"token":"...","name":"p1","x":12.5,"y":-40}`.
-ParsedRequest parse_page_request(std::string_view text, const std::string& token, const std::set<std::string>& vessels);
+/// `{"type":"point","id":N,"token":"...","name":"p1","x":12.5,"y":-40}`. `vessels` are the ones a
+/// command may name; `uncommandable` the vessels shown that take none, each with why (e.g. "is a
+/// recorded AIS contact (MMSI 219000873): it takes no commands"), refused as "not commandable".
+ParsedRequest parse_page_request(std::string_view text, const std::string& token, const std::set<std::string>& vessels,
+                                 const std::map<std::string, std::string>& uncommandable = {});
 
 }  // namespace forehand::shoreside

@@ -7,6 +7,7 @@
 
 #include "clock/clock.hpp"
 #include "mission/yaml_fields.hpp"
+#include "shoreside/ais/ais_app.hpp"
 #include "shoreside/comms/comms_app.hpp"
 
 namespace forehand::shoreside {
@@ -46,6 +47,18 @@ PictureMission picture_mission(const mission::Mission& m) {
   p.name = m.name;
   p.id = m.id;
   for (const auto& v : m.vessels) p.vessels.push_back({v.name, v.type, v.group});
+  // Recorded AIS ships: known by the traffic block's prefix, named from its file. A bad block or
+  // file is forehand-ais's error to report; the viewer then only knows the prefix, or nothing.
+  try {
+    p.ais_prefix = recorded_prefix(m);
+    const TrafficConfig traffic = read_traffic_config(m);
+    ais::DecodeStats stats;
+    if (traffic.present) {
+      for (const auto& tr : load_mission_traffic(m, traffic, stats).tracks)
+        if (!tr.name.empty()) p.ais_names[std::to_string(tr.mmsi)] = tr.name;
+    }
+  } catch (const std::exception&) {
+  }
   // Pulses show the range the comms relay uses; a bad comms block is the comms app's error to report.
   try {
     p.comms_range = comms_config(m).params.comms_range;
@@ -118,8 +131,12 @@ void ViewerApp::iterate(double now) {
 }
 
 void ViewerApp::handle(const ClientFrame& f, double now) {
-  const std::vector<std::string> names = picture_.vessel_names();
-  const ParsedRequest p = parse_page_request(f.text, token_, std::set<std::string>(names.begin(), names.end()));
+  const std::vector<std::string> names = picture_.commandable_names();
+  std::map<std::string, std::string> uncommandable;
+  for (const auto& n : picture_.vessel_names()) {
+    if (std::string why = picture_.why_not_commandable(n); !why.empty()) uncommandable.emplace(n, std::move(why));
+  }
+  const ParsedRequest p = parse_page_request(f.text, token_, std::set<std::string>(names.begin(), names.end()), uncommandable);
   if (p.refusal) {
     ++refused_[p.refusal->category];
     last_refusal_ = p.refusal->category + ": " + p.refusal->reason;
@@ -137,7 +154,8 @@ void ViewerApp::handle(const ClientFrame& f, double now) {
 }
 
 void ViewerApp::send_command(const PageRequest& r, uint64_t client, double now) {
-  const std::vector<std::string> targets = r.vessel == "all" ? picture_.vessel_names() : std::vector<std::string>{r.vessel};
+  // "all" is the mission's vessels: recorded ships and other reporters have no helm to answer.
+  const std::vector<std::string> targets = r.vessel == "all" ? picture_.commandable_names() : std::vector<std::string>{r.vessel};
   const int64_t sequence = commands_.send(bus(), now, r.verb, targets, client);
   const std::string text = r.verb + " sent to " + r.vessel;
   picture_.add_note(now, text, false);

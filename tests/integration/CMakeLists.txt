@@ -1,6 +1,6 @@
 # Integration tests: the real executables, real LCM udpm buses (each test that uses udpm in its
 # own network namespace), real log files.
-foreach(script app_cli bad_input determinism both_hosts commands no_route fleet garbled comms_range isolation faults lifetime stop status_dead_apps mission_mixing readme_samples encounters colregs batch_jobs batch_resume batch_bad_input script poke ais)
+foreach(script app_cli bad_input determinism both_hosts commands no_route fleet garbled comms_range isolation faults lifetime stop status_dead_apps mission_mixing readme_samples encounters colregs batch_jobs batch_resume batch_bad_input script poke ais collisions_moos)
   add_test(NAME integration.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh)
   set_tests_properties(integration.${script} PROPERTIES
     ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
@@ -8,11 +8,15 @@ foreach(script app_cli bad_input determinism both_hosts commands no_route fleet 
 endforeach()
 set_tests_properties(integration.both_hosts integration.commands integration.fleet integration.garbled
   integration.comms_range integration.isolation integration.faults integration.lifetime integration.stop integration.encounters
-  integration.status_dead_apps integration.mission_mixing integration.poke
+  integration.status_dead_apps integration.mission_mixing integration.poke integration.collisions_moos
   PROPERTIES RUN_SERIAL TRUE)
 # The replay test renders its page in headless Chromium; it skips (77) only without chromium.
 add_test(NAME integration.replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay.sh)
 set_tests_properties(integration.replay PROPERTIES
+  ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME integration.replay_density COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_density.sh)
+set_tests_properties(integration.replay_density PROPERTIES
   ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
   TIMEOUT 300 SKIP_RETURN_CODE 77)
 # The live viewer in headless Chromium against a launched fleet (its own network namespace).
@@ -20,6 +24,12 @@ add_test(NAME integration.viewer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer
 set_tests_properties(integration.viewer PROPERTIES
   ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
   TIMEOUT 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# Recorded AIS ships in the live viewer: contacts without command buttons (headless Chromium).
+add_test(NAME integration.viewer_ais COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_ais.sh)
+set_tests_properties(integration.viewer_ais PROPERTIES
+  ENVIRONMENT "FOREHAND_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};FOREHAND_SRC=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
 # A test-only tool that floods every bus of a mission with random bytes.
 add_executable(forehand-garble garble.cpp)

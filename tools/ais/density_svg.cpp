@@ -6,16 +6,16 @@
 
 namespace forehand::aistools {
 
-namespace {
-
 // Light yellow -> orange -> dark red, u in [0, 1].
-std::string colour(double u) {
+std::string density_colour(double u) {
   const double r = 255 - 120 * u, g = 240 - 230 * std::pow(u, 0.7), b = 160 - 150 * u;
   char buf[16];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::clamp(r, 0.0, 255.0)), static_cast<int>(std::clamp(g, 0.0, 255.0)),
                 static_cast<int>(std::clamp(b, 0.0, 255.0)));
   return buf;
 }
+
+namespace {
 
 std::string xml_escape(const std::string& s) {
   std::string o;
@@ -61,7 +61,7 @@ void write_density_svg(std::ostream& out, const ais::DensityGrid& g, const ais::
       if (v <= 0) continue;
       const double u = peak > 1 ? std::log1p(v) / std::log1p(peak) : 1.0;
       std::snprintf(buf, sizeof buf, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\"><title>%.0f vessel-s</title></rect>\n",
-                    margin + ix * px, margin + (g.ny - 1 - iy) * px, px, px, colour(u).c_str(), v);
+                    margin + ix * px, margin + (g.ny - 1 - iy) * px, px, px, density_colour(u).c_str(), v);
       out << buf;
     }
   }
@@ -88,7 +88,7 @@ void write_density_svg(std::ostream& out, const ais::DensityGrid& g, const ais::
   for (int k = 0; k <= 10; ++k) {
     const double u = 1 - k / 10.0;
     std::snprintf(buf, sizeof buf, "<rect x=\"%.0f\" y=\"%.1f\" width=\"18\" height=\"%.1f\" fill=\"%s\"/>\n", lx, margin + k * h / 11.0, h / 11.0 + 0.5,
-                  colour(u).c_str());
+                  density_colour(u).c_str());
     out << buf;
     if (k % 5 == 0) {
       const double v = std::expm1(u * std::log1p(std::max(peak, 1.0)));

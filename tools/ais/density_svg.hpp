@@ -14,6 +14,10 @@ struct SvgOptions {
   int max_px = 800;    // the longer side of the map, pixels
 };
 
+/// The colour scale of every density map (the SVG and the replay page's layer): light yellow,
+/// orange, dark red for u from 0 to 1 (u = log(1 + v) / log(1 + peak)), "#rrggbb".
+std::string density_colour(double u);
+
 void write_density_svg(std::ostream& out, const ais::DensityGrid& g, const ais::LatLon& origin, const SvgOptions& o);
 
 }  // namespace forehand::aistools

@@ -18,6 +18,7 @@
 #include "shoreside/viewer/viewer_app.hpp"
 #include "shoreside/viewer/web_server.hpp"
 #include "tools/forehand/commands.hpp"
+#include "tools/forehand/density_args.hpp"
 #include "tools/forehand/mission_args.hpp"
 #include "tools/launcher/launch.hpp"
 #include "tools/launcher/stop.hpp"
@@ -34,12 +35,18 @@ struct ViewArgs {
   std::string target;
   std::string bind = "127.0.0.1";
   int port = 8480;
+  DensityArgs density;
 };
 
 int view_run_dir(const ViewArgs& a) {
   replay::ReplayData data;
+  replay::ReplayOptions opt;
+  opt.density = a.density.options();
   try {
-    data = replay::extract_replay(a.target, replay::ReplayOptions{});
+    data = replay::extract_replay(a.target, opt);
+  } catch (const replay::DensityError& e) {
+    std::cerr << "forehand view: " << e.what() << "\n";
+    return kFailed;
   } catch (const std::exception& e) {
     std::cerr << "forehand view: " << e.what() << "\n";
     return kUsage;
@@ -115,11 +122,13 @@ void add_view(CLI::App& app, int& exit_code) {
   sub->add_option("--port", a->port, "first TCP port to try; the next free one up to +19 is taken; 0 = any")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
+  add_density_options(sub, a->density);
   sub->footer(
       "Live (pMarineViewer): against the running launch of the mission on this host, with its clock, run\n"
       "directory and token (launch.json). A launch whose mission has a shoreside.viewer block already runs a\n"
       "viewer; this prints its address. Open the printed address, ?token= included, to command the fleet.\n"
-      "A finished run (alogview): the page forehand replay writes, served with play, pause, speed and a slider.\n"
+      "A finished run (alogview): the page forehand replay writes, served with play, pause, speed and a slider\n"
+      "(--density and --cell as for forehand replay; only for a run directory).\n"
       "Examples:\n"
       "  forehand launch missions/fleet/five.yaml --warp 10 &\n"
       "  forehand view missions/fleet/five.yaml\n"
@@ -127,6 +136,11 @@ void add_view(CLI::App& app, int& exit_code) {
       "Exit codes: 0 ok (served until Ctrl-C), 1 nothing running or the port could not be opened, 2 bad arguments.");
   sub->callback([a, &exit_code] {
     std::error_code ec;
+    if (!fs::is_directory(a->target, ec) && a->density.options()) {
+      std::cerr << "forehand view: --density draws on the page of a finished run; give a run directory\n";
+      exit_code = kUsage;
+      return;
+    }
     exit_code = fs::is_directory(a->target, ec) ? view_run_dir(*a) : view_mission(*a);
   });
 }

@@ -7,12 +7,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
 
 #include "mission/mission.hpp"
 #include "log/log_reader.hpp"
+#include "shoreside/ais/ais_app.hpp"
+#include "tools/ais/traffic_input.hpp"
 
 namespace forehand::replay {
 
@@ -64,7 +67,8 @@ class PolygonSet {
 };
 
 // The vessels and density_count lanes of the run's mission.yaml; false when there is none usable.
-bool read_mission(const fs::path& file, ReplayData& d, std::vector<VesselInfo>& vessels, PolygonSet& polygons) {
+bool read_mission(const fs::path& file, ReplayData& d, std::vector<VesselInfo>& vessels, PolygonSet& polygons,
+                  std::optional<mission::GeoOrigin>& origin, std::string& recorded_prefix) {
   if (!fs::exists(file)) {
     d.warnings.push_back(file.string() + ": missing; vessels taken from the log file names");
     return false;
@@ -77,6 +81,13 @@ bool read_mission(const fs::path& file, ReplayData& d, std::vector<VesselInfo>& 
     return false;
   }
   d.mission = m.name;
+  origin = m.origin;
+  // Recorded AIS ships (forehand-ais) are tracks too: their NODE_REPORTs on the shoreside log.
+  try {
+    recorded_prefix = shoreside::recorded_prefix(m);
+  } catch (const std::exception& e) {
+    d.warnings.push_back(std::string(e.what()) + " (recorded ships not drawn)");
+  }
   for (const auto& v : m.vessels) {
     vessels.push_back({v.name, v.group});
     const YAML::Node behaviors = v.helm && v.helm.IsMap() ? v.helm["behaviors"] : YAML::Node();
@@ -174,7 +185,7 @@ int64_t read_vessel_log(const fs::path& path, const Window& w, Track& track, Pol
 
 // ENCOUNTER events and, for the vessels in `need_reports`, their NODE_REPORTs from the shoreside log.
 void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::string, std::vector<Pose>>& need_reports,
-                        bool add_unknown, ReplayData& d) {
+                        bool add_unknown, const std::string& recorded_prefix, ReplayData& d) {
   int64_t garbled = 0;
   tools::encounters::LoggedEvents logged;  // the same reading of ENCOUNTER as forehand encounters
   read_whole_log(path, d, "; no encounters shown", [&](const lcm::LogEvent& ev) {
@@ -188,7 +199,9 @@ void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::str
       }
       auto it = need_reports.find(n.name);
       if (it == need_reports.end()) {
-        if (!add_unknown || n.name.empty() || std::any_of(d.tracks.begin(), d.tracks.end(), [&](const Track& t) {
+        const bool recorded = !recorded_prefix.empty() && n.name.size() > recorded_prefix.size() &&
+                              n.name.compare(0, recorded_prefix.size(), recorded_prefix) == 0;
+        if (!(add_unknown || recorded) || n.name.empty() || std::any_of(d.tracks.begin(), d.tracks.end(), [&](const Track& t) {
               return t.name == n.name;
             })) {
           return;
@@ -205,10 +218,39 @@ void read_shoreside_log(const fs::path& path, const Window& w, std::map<std::str
   if (garbled) d.warnings.push_back(path.string() + ": " + std::to_string(garbled) + " message(s) could not be decoded (skipped)");
 }
 
+// The layer from the traffic file, or from the run's own node reports; one grid code for both
+// and for `forehand ais density` (tools/ais/traffic_input, ais::density_grid).
+DensityLayer density_layer(const fs::path& run_dir, const DensityOptions& o, const std::optional<mission::GeoOrigin>& origin,
+                           ReplayData& d) {
+  // A page draws every cell; beyond this many a larger cell is the fix.
+  constexpr size_t kMaxPageCells = 1'000'000;
+  aistools::TrafficQuery q;
+  q.input = o.traffic.empty() ? run_dir.string() : o.traffic;
+  if (!o.traffic.empty() && origin) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9f,%.9f", origin->lat, origin->lon);
+    q.origin = buf;  // the traffic in the mission's frame, where the tracks are
+  }
+  try {
+    const aistools::TrafficInput in = aistools::read_traffic_input(q);
+    for (const auto& w : in.warnings) d.warnings.push_back("--density: " + w);
+    if (in.stats.bad) d.warnings.push_back("--density: " + std::to_string(in.stats.bad) + " bad line(s) in " + o.traffic + " skipped");
+    DensityLayer layer;
+    layer.source = o.traffic.empty() ? "NODE_REPORT of logs/shoreside.lcmlog" : o.traffic;
+    layer.tracks = in.traffic.tracks.size();
+    layer.grid = ais::density_grid(in.traffic, o.cell, aistools::density_params(in, ais::ReplayParams{}.max_interpolation_gap, std::nullopt), 1,
+                                   kMaxPageCells);
+    return layer;
+  } catch (const std::exception& e) {
+    throw DensityError("--density: " + std::string(e.what()));
+  }
+}
+
 }  // namespace
 
 ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options) {
   if (options.max_points < 2) throw std::invalid_argument("--max-points must be at least 2");
+  if (options.density && !(options.density->cell > 0)) throw std::invalid_argument("--cell must be above 0 m");
   if (options.from && options.to && !(*options.from < *options.to)) throw std::invalid_argument("--from must be before --to");
   if (!fs::is_directory(run_dir)) {
     throw NotARunDir(run_dir.string() + (fs::exists(run_dir) ? ": not a directory" : ": no such directory") +
@@ -227,7 +269,9 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
   d.run_dir = run_dir.string();
   PolygonSet polygons(d);
   std::vector<VesselInfo> vessels;
-  const bool have_mission = read_mission(run_dir / "mission.yaml", d, vessels, polygons);
+  std::optional<mission::GeoOrigin> origin;
+  std::string recorded_prefix;
+  const bool have_mission = read_mission(run_dir / "mission.yaml", d, vessels, polygons, origin, recorded_prefix);
   if (!have_mission) vessels_from_logs(logs, vessels);
   d.host = read_host(run_dir / "summary.json", d);
 
@@ -238,7 +282,7 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
     if (read_vessel_log(log, w, t, polygons, d) == 0) need_reports[v.name];
     d.tracks.push_back(std::move(t));
   }
-  read_shoreside_log(logs / "shoreside.lcmlog", w, need_reports, !have_mission, d);
+  read_shoreside_log(logs / "shoreside.lcmlog", w, need_reports, !have_mission, recorded_prefix, d);
   for (auto& [name, poses] : need_reports) {
     auto it = std::find_if(d.tracks.begin(), d.tracks.end(), [&](const Track& t) { return t.name == name; });
     if (it == d.tracks.end()) it = d.tracks.insert(d.tracks.end(), Track{name, "", "", 0, {}});
@@ -246,7 +290,10 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
       d.warnings.push_back(name + ": no NAV in logs/" + name + ".lcmlog and no NODE_REPORT on the shoreside log; no track");
       continue;
     }
-    d.warnings.push_back(name + ": no NAV in logs/" + name + ".lcmlog; track from the shoreside's NODE_REPORTs");
+    // A recorded ship has no log of its own: its reports are its track, nothing is missing.
+    const bool recorded = !recorded_prefix.empty() && name.compare(0, recorded_prefix.size(), recorded_prefix) == 0 &&
+                          std::none_of(vessels.begin(), vessels.end(), [&](const VesselInfo& v) { return v.name == name; });
+    if (!recorded) d.warnings.push_back(name + ": no NAV in logs/" + name + ".lcmlog; track from the shoreside's NODE_REPORTs");
     it->poses = std::move(poses);
     it->source = "NODE_REPORT";
   }
@@ -270,6 +317,7 @@ ReplayData extract_replay(const fs::path& run_dir, const ReplayOptions& options)
     d.t_begin = lo;
     d.t_end = hi;
   }
+  if (options.density) d.density = density_layer(run_dir, *options.density, origin, d);
   return d;
 }
 

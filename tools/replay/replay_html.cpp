@@ -4,6 +4,8 @@
 
 #include "shoreside/viewer/page/fleet_page.hpp"
 #include "shoreside/viewer/page/page_colours.hpp"
+#include "tools/ais/density_svg.hpp"
+#include "tools/ais/traffic_input.hpp"
 
 namespace forehand::replay {
 
@@ -57,6 +59,16 @@ nlohmann::json to_page_json(const ReplayData& d) {
   json classes = json::object();
   for (const char* c : {"encounter", "near_miss", "collision"}) classes[c] = encounter_colour(c);
   j["class_colours"] = classes;
+  if (d.density) {
+    // The cells as `forehand ais density -o grid.json` writes them, and the colour scale of its SVG.
+    json layer = aistools::grid_json(d.density->grid);
+    layer["source"] = d.density->source;
+    layer["tracks"] = d.density->tracks;
+    json palette = json::array();
+    for (int k = 0; k <= 10; ++k) palette.push_back(aistools::density_colour(k / 10.0));
+    layer["palette"] = palette;
+    j["density"] = layer;
+  }
   return j;
 }
 

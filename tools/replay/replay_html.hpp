@@ -18,7 +18,8 @@ std::string track_colour(size_t i);
 std::string encounter_colour(const std::string& event_class);
 
 /// The data the page draws, as the JSON embedded in it: positions rounded to centimetres, times to
-/// hundredths of a second, headings to tenths of a degree, so a long run stays small.
+/// hundredths of a second, headings to tenths of a degree, so a long run stays small. The density
+/// layer's cells are exact (aistools::grid_json, with its colour scale as "palette").
 nlohmann::json to_page_json(const ReplayData& data);
 
 /// The whole page.

@@ -115,7 +115,8 @@ struct RunTally::Shore {
   // The same passes counted as MOOS's uFldCollisionDetect would (sampled ranges), from the
   // shoreside's NODE_REPORTs with the run's own ranges and rate: "encounters_moos" in summary.json.
   encounters::MoosRecomputedEvents moos;
-  explicit Shore(const shoreside::CollisionsConfig& c) : moos(c.params, 1.0 / c.rate) {}
+  std::string semantics;  // what the live detector counted with: "cpa" | "moos"
+  explicit Shore(const shoreside::CollisionsConfig& c) : moos(c.params, 1.0 / c.rate), semantics(c.semantics) {}
 };
 
 struct RunTally::Vessel {
@@ -197,6 +198,7 @@ nlohmann::json RunTally::summary(const std::string& host, nlohmann::json warning
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
   s["encounters"] = encounters::figures_json(shore_->logged.events());
+  s["encounters_semantics"] = shore_->semantics;  // shoreside.collisions.semantics: how "encounters" was counted
   encounters::MoosRecomputedEvents moos = shore_->moos;  // a copy: summary() may be asked again
   moos.finish();
   s["encounters_moos"] = encounters::figures_json(moos.events());

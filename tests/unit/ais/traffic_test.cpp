@@ -150,5 +150,37 @@ TEST(AisDensity, VesselSecondsPerCell) {
   EXPECT_THROW(density_grid(t, 0.01, p, 1, 1000), std::invalid_argument);
 }
 
+// A run's logged poses (the replay's density layer, `forehand ais density RUN_DIR`): sorted, one
+// per time, latitude and longitude from the frame, and mapped like recorded ships: a vessel going
+// east at 2 m/s for 100 s, reported every 0.5 s (a repeat and one late report among them), spends
+// 25 s in each 50 m cell, and nothing past its last report without dead reckoning.
+TEST(AisDensity, ARunsLoggedPosesMapLikeRecordedShips) {
+  std::vector<geom::TrackPoint> poses;
+  for (int i = 200; i >= 0; --i) poses.push_back({0.5 * i, 1.0 * i, 10, 90, 2});
+  poses.push_back({50, 100, 10, 90, 2});  // a relayed repeat of t = 50
+  const LocalFrame frame({55.7, 12.6});
+  const Track tr = track_of_poses("nelson", poses, frame);
+  ASSERT_EQ(tr.fixes.size(), 201u);
+  EXPECT_EQ(tr.name, "nelson");
+  EXPECT_EQ(tr.mmsi, 0u);
+  EXPECT_DOUBLE_EQ(tr.fixes.front().t, 0);
+  EXPECT_DOUBLE_EQ(tr.fixes.back().x, 200);
+  EXPECT_DOUBLE_EQ(*tr.fixes[10].sog_mps, 2);
+  EXPECT_DOUBLE_EQ(*tr.fixes[10].cog_deg, 90);
+  double x = 0, y = 0;
+  frame.forward({tr.fixes.back().lat, tr.fixes.back().lon}, x, y);
+  EXPECT_NEAR(x, 200, 1e-6);
+  EXPECT_NEAR(y, 10, 1e-6);
+  Traffic t;
+  t.tracks.push_back(tr);
+  ReplayParams p;
+  p.dead_reckon_limit = 0;
+  const DensityGrid g = density_grid(t, 50, p, 1);
+  EXPECT_EQ(g.nx, 5);  // x 0..200 m: the last sample lands on the edge of a fifth cell
+  EXPECT_NEAR(g.total(), 101, 1e-9);  // t = 0, 1, ..., 100
+  EXPECT_NEAR(g.at(0, 0), 25, 1e-9);  // x 0, 2, ..., 48
+  EXPECT_NEAR(g.at(4, 0), 1, 1e-9);   // x = 200 at t = 100 only
+}
+
 }  // namespace
 }  // namespace forehand::ais

@@ -72,6 +72,16 @@ TEST(PageRequests, AnOversizedFrameIsRefusedUnparsed) {
   EXPECT_NE(p.refusal->reason.find("4096"), std::string::npos);
 }
 
+TEST(PageRequests, ACommandToAVesselThatTakesNoneIsRefusedWithWhy) {
+  const std::map<std::string, std::string> contacts{{"ais_219000873", "is a recorded AIS contact (MMSI 219000873): it takes no commands"}};
+  const auto p = parse_page_request(R"({"type":"command","id":2,"token":"s3cret","verb":"DEPLOY","vessel":"ais_219000873"})", "s3cret", kVessels,
+                                    contacts);
+  ASSERT_TRUE(p.refusal);
+  EXPECT_EQ(p.refusal->category, "not commandable");
+  EXPECT_EQ(p.refusal->reason, "'ais_219000873' is a recorded AIS contact (MMSI 219000873): it takes no commands");
+  EXPECT_TRUE(parse_page_request(R"({"type":"command","token":"s3cret","verb":"DEPLOY","vessel":"abe"})", "s3cret", kVessels, contacts).request);
+}
+
 TEST(PageRequests, TheRefusalKeepsThePagesIdForItsReply) {
   const auto p = parse(R"({"type":"command","id":31,"token":"no","verb":"ALLSTOP","vessel":"abe"})");
   ASSERT_TRUE(p.refusal);

@@ -80,6 +80,59 @@ struct ViewerFixture : testing::Test {
   }
 };
 
+// Recorded AIS ships (forehand-ais, names = the traffic block's prefix + MMSI) are shown as
+// contacts, never offered commands: a command to one is refused with why, "all" leaves them out.
+TEST(ViewerAisContacts, ARecordedShipIsAContactThatTakesNoCommands) {
+  PictureMission m = mission();
+  m.ais_prefix = "ais_";
+  m.ais_names = {{"219000873", "ASTRID"}};
+  test_support::MockBus bus{"shoreside"};
+  FakeLink link;
+  ViewerApp app(ViewerConfig{}, m, "tok");
+  app.set_link(&link);
+  app.attach(bus);
+  for (const char* name : {"henry", "ais_219000873", "ais_211000001", "stranger"}) {
+    fhmsg::node_report_t r{};
+    r.name = name;
+    bus.inject("NODE_REPORT", r);
+  }
+  link.waiting = {1};
+  bus.set_time(0.1);
+  app.iterate(0.1);
+  ASSERT_EQ(link.got[1].size(), 1u);
+  std::map<std::string, json> shown;
+  for (const auto& v : link.got[1][0]["vessels"]) shown[v["name"]] = v;
+  EXPECT_FALSE(shown["henry"].contains("commandable"));
+  EXPECT_EQ(shown["ais_219000873"]["commandable"], false);
+  EXPECT_EQ(shown["ais_219000873"]["contact"], (json{{"kind", "AIS"}, {"mmsi", "219000873"}, {"ship", "ASTRID"}}));
+  EXPECT_EQ(shown["ais_211000001"]["contact"]["ship"], "");
+  EXPECT_EQ(shown["stranger"]["commandable"], false);
+  EXPECT_FALSE(shown["stranger"].contains("contact"));
+
+  link.inbox.push_back({1, json{{"type", "command"}, {"id", 4}, {"token", "tok"}, {"verb", "ALLSTOP"}, {"vessel", "ais_219000873"}}.dump()});
+  link.inbox.push_back({1, json{{"type", "command"}, {"id", 5}, {"token", "tok"}, {"verb", "ALLSTOP"}, {"vessel", "stranger"}}.dump()});
+  link.inbox.push_back({1, json{{"type", "command"}, {"id", 6}, {"token", "tok"}, {"verb", "ALLSTOP"}, {"vessel", "all"}}.dump()});
+  bus.set_time(0.2);
+  app.iterate(0.2);
+  std::map<int, json> replies;
+  for (const auto& f : link.got[1])
+    if (f["type"] == "reply") replies[f["id"].get<int>()] = f;
+  ASSERT_EQ(replies.size(), 3u);
+  EXPECT_EQ(replies[4]["ok"], false);
+  EXPECT_EQ(replies[4]["category"], "not commandable");
+  EXPECT_EQ(replies[4]["reason"], "'ais_219000873' is a recorded AIS contact (MMSI 219000873, ASTRID, replayed by forehand-ais): it takes no commands");
+  EXPECT_EQ(replies[5]["category"], "not commandable");
+  EXPECT_TRUE(replies[6]["ok"].get<bool>());
+  std::vector<std::string> targets;
+  for (const auto& c : bus.sent_on<fhmsg::command_t>("COMMAND")) targets.push_back(c.target);
+  EXPECT_EQ(targets, (std::vector<std::string>{"henry", "abe"}));  // "all": the mission's vessels only
+  app::Report r;
+  app.report(r);
+  bool counted = false;
+  for (const auto& w : r.warnings) counted |= w.find("not commandable 2") != std::string::npos;
+  EXPECT_TRUE(counted);
+}
+
 TEST_F(ViewerFixture, AWaitingPageGetsASnapshotAndNotTheDeltaOfThatFrame) {
   report("henry", 5);
   link.waiting = {1};
