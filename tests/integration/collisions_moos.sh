@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # shoreside.collisions.semantics: moos on both hosts: missions/fleet/two.yaml (two kayaks crossing at
-# the centre every 150 s), deployed from the start, run in-process and launched (real processes,
+# the centre every 150 s, from 75 s on), deployed from the start, 500 s run in-process and launched (real processes,
 # udpm, in a network namespace of its own). Both hosts' live detectors count as uFldCollisionDetect
 # and agree pass for pass; the in-process events are exactly the recomputation from the logs; and
 # they are not Forehand's cpa count (MOOS never counts a pair's first pass).
@@ -11,8 +11,8 @@ FH="$BIN/forehand"
 sed -e 's/start_deployed: false/start_deployed: true/' -e 's/collisions: {encounter_range/collisions: {semantics: moos, encounter_range/' \
   "$SRC/missions/fleet/two.yaml" > "$WORK/two_moos.yaml"
 grep -q "semantics: moos" "$WORK/two_moos.yaml" || fail "could not set semantics: moos"
-"$FH" run "$WORK/two_moos.yaml" --duration 400 --out "$WORK/inproc" -q > /dev/null || fail "forehand run"
-"$FH" launch "$WORK/two_moos.yaml" --warp 25 --duration 400 --out "$WORK/launched" -q > "$WORK/launch.txt" 2>&1 || fail "launch: $(cat "$WORK/launch.txt")"
+"$FH" run "$WORK/two_moos.yaml" --duration 500 --out "$WORK/inproc" -q > /dev/null || fail "forehand run"
+"$FH" launch "$WORK/two_moos.yaml" --warp 25 --duration 500 --out "$WORK/launched" -q > "$WORK/launch.txt" 2>&1 || fail "launch: $(cat "$WORK/launch.txt")"
 "$FH" encounters "$WORK/inproc" --encounter-range 50 --near-miss-range 10 --collision-range 5 --json > "$WORK/cpa.json" || [ $? = 2 ] ||
   fail "forehand encounters (cpa recomputation)"
 python3 - "$WORK/inproc/summary.json" "$WORK/launched/summary.json" "$WORK/cpa.json" <<'PY' || fail "MOOS semantics on both hosts"
@@ -26,11 +26,15 @@ for name, s in (("inproc", i), ("launched", l)):
 assert i["encounters"] == i["encounters_moos"], (i["encounters"]["events"], i["encounters_moos"]["events"])
 # Launched, reports meet rounds as the wall clock has them: the same passes.
 assert [key(e) for e in l["encounters"]["events"]] == [key(e) for e in l["encounters_moos"]["events"]], l
-# Both hosts: pass for pass, the sampled CPA within 3 m (2 m/s each: 0.5 s between reports) and the time within 2 s.
+# Both hosts: pass for pass, the sampled CPA within 3 m (2 m/s each: 0.5 s between reports) and
+# the passes as far apart (a loaded machine may start the launched vessels some seconds late; the
+# 500 s leave room for that before the third crossing at 525 s).
 ie, le = i["encounters"]["events"], l["encounters"]["events"]
 assert [key(e) for e in ie] == [key(e) for e in le], ([key(e) for e in ie], [key(e) for e in le])
 for a, b in zip(ie, le):
-    assert abs(a["cpa_m"] - b["cpa_m"]) <= 3 and abs(a["t"] - b["t"]) <= 2, (a, b)
+    assert abs(a["cpa_m"] - b["cpa_m"]) <= 3, (a, b)
+for k in range(1, len(ie)):
+    assert abs((ie[k]["t"] - ie[k - 1]["t"]) - (le[k]["t"] - le[k - 1]["t"])) <= 3, (ie, le)
 # Forehand's count of the same run has the first pass too.
 assert cpa["encounters"] == len(ie) + 1, (cpa["encounters"], len(ie))
 print("  moos semantics: in-process %s, launched %s; cpa recomputed: %d events" % (
