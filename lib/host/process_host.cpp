@@ -9,10 +9,12 @@
 #include <cmath>
 #include <cstring>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <poll.h>
 #include <thread>
 
+#include "app/lcm_bus.hpp"
 #include "app/udpm_bus.hpp"
 #include "host/appcast.hpp"
 #include "log/log_reader.hpp"
@@ -68,6 +70,11 @@ ResumeResult resume_from_run_log(app::App& a, const std::string& log_path) {
   return out;
 }
 
+bool uses_liblcm_receiver() {
+  const char* r = std::getenv("FOREHAND_RECEIVER");
+  return r && std::string(r) == "liblcm";
+}
+
 int run_process(app::App& a, const ProcessOptions& opt) {
   install_stop_handlers();
   lcm::LCM lcm(opt.url);
@@ -76,14 +83,19 @@ int run_process(app::App& a, const ProcessOptions& opt) {
     return kExitBus;
   }
   const clock::WarpClock clk = opt.clock;
-  std::unique_ptr<app::UdpmBus> receiver;
+  // FOREHAND_RECEIVER=liblcm keeps liblcm's own receiver, only to measure UdpmBus against
+  // (scripts/bench_fleet.sh, scripts/profile_fleet.sh), as --bus memq is for the LocalBus.
+  const bool use_liblcm = uses_liblcm_receiver();
+  std::unique_ptr<app::UdpmBus> own;
+  std::unique_ptr<app::LcmBus> theirs;
   try {
-    receiver = std::make_unique<app::UdpmBus>(lcm, opt.url, opt.community);
+    if (use_liblcm) theirs = std::make_unique<app::LcmBus>(lcm, opt.community);
+    else own = std::make_unique<app::UdpmBus>(lcm, opt.url, opt.community);
   } catch (const std::exception& e) {
     std::cerr << "forehand-" << a.kind() << ": " << e.what() << "\n";
     return kExitBus;
   }
-  app::UdpmBus& bus = *receiver;
+  app::Bus& bus = own ? static_cast<app::Bus&>(*own) : *theirs;
   bus.set_clock([clk] { return clk.now(); });
   a.attach(bus);
   Sender sender = opt.sender;
@@ -130,22 +142,22 @@ int run_process(app::App& a, const ProcessOptions& opt) {
     // and LCM's whole-millisecond handleTimeout would lose a tick in three.
     const double wait_s = std::clamp(wake - clock::WarpClock::wall_now(), 0.0, 0.1);  // >= 10 Hz to notice signals
     timespec ts{static_cast<time_t>(wait_s), static_cast<long>((wait_s - std::floor(wait_s)) * 1e9)};
-    pollfd pfd{bus.fd(), POLLIN, 0};
+    pollfd pfd{own ? own->fd() : lcm.getFileno(), POLLIN, 0};
     const int ready = ppoll(&pfd, 1, &ts, nullptr);
     if (ready < 0 && errno != EINTR) {
       std::cerr << "forehand-" << a.kind() << ": waiting on " << opt.url << " failed\n";
       break;
     }
     // Every datagram waiting, in a few recvmmsg calls (udpm_bus.hpp): per message this costs a
-    // fraction of liblcm's receive thread and pipe.
-    if (ready > 0 && bus.receive() < 0) {
+    // fraction of liblcm's receive thread and pipe. (liblcm: one message per wake.)
+    if (ready > 0 && (own ? own->receive() : lcm.handle()) < 0) {
       std::cerr << "forehand-" << a.kind() << ": receiving on " << opt.url << " failed: " << std::strerror(errno) << "\n";
       break;
     }
-    if (bus.datagrams().malformed() > malformed_reported) {
-      std::cerr << "forehand-" << a.kind() << ": " << bus.datagrams().malformed() - malformed_reported << " datagram(s) on "
-                << opt.url << " dropped, not LCM's (last: " << bus.datagrams().last_error() << ")\n";
-      malformed_reported = bus.datagrams().malformed();
+    if (own && own->datagrams().malformed() > malformed_reported) {
+      std::cerr << "forehand-" << a.kind() << ": " << own->datagrams().malformed() - malformed_reported << " datagram(s) on "
+                << opt.url << " dropped, not LCM's (last: " << own->datagrams().last_error() << ")\n";
+      malformed_reported = own->datagrams().malformed();
     }
   }
   a.finish(clk.now());

@@ -47,4 +47,8 @@ std::string udpm_failure_message(const std::string& url);
 void install_stop_handlers();
 bool stop_requested();
 
+/// FOREHAND_RECEIVER=liblcm in the environment: the apps receive with liblcm's own udpm receiver
+/// and launch logs with lcm-logger, as before UdpmBus; only to measure UdpmBus against.
+bool uses_liblcm_receiver();
+
 }  // namespace forehand::host
