@@ -1,7 +1,7 @@
 # forehand_tools: run directories, log summaries, log tools (any channel, by the .lcm definitions), encounter analysis, COLREGS
 # evaluation, the launcher, batch experiments and the replay, shared by the CLI and tests.
 file(GLOB_RECURSE TOOL_SOURCES CONFIGURE_DEPENDS rundir/*.cpp summary/*.cpp launcher/*.cpp encounters/*.cpp colregs/*.cpp
-  replay/*.cpp batch/*.cpp status/*.cpp log/*.cpp missiongen/*.cpp ais/*.cpp)
+  replay/*.cpp batch/*.cpp status/*.cpp log/*.cpp missiongen/*.cpp ais/*.cpp plot/*.cpp)
 # The message definitions become C++ strings too, for the log tools' decoder (log/embed_schemas.cmake).
 file(GLOB LCM_SCHEMA_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm)
 set(LCM_SCHEMA_CPP ${CMAKE_CURRENT_BINARY_DIR}/lcm_schema_texts.cpp)

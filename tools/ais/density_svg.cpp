@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tools/text/svg.hpp"
+
 namespace forehand::aistools {
 
 namespace {
@@ -15,25 +17,6 @@ std::string colour(double u) {
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::clamp(r, 0.0, 255.0)), static_cast<int>(std::clamp(g, 0.0, 255.0)),
                 static_cast<int>(std::clamp(b, 0.0, 255.0)));
   return buf;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
-
-// A round length for the scale bar, about a fifth of `span`.
-double nice_length(double span) {
-  const double raw = span / 5, p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
 }
 
 }  // namespace
@@ -49,7 +32,7 @@ void write_density_svg(std::ostream& out, const ais::DensityGrid& g, const ais::
                 "font-family=\"Liberation Sans, Arial, sans-serif\" font-size=\"12\">\n",
                 w + 2 * margin + legend, h + 2 * margin + 20, w + 2 * margin + legend, h + 2 * margin + 20);
   out << buf << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
-  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"22\" font-size=\"14\">%s</text>\n", margin, xml_escape(o.title).c_str());
+  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"22\" font-size=\"14\">%s</text>\n", margin, tools::text::xml_escape(o.title).c_str());
   out << buf;
   std::snprintf(buf, sizeof buf, "<rect x=\"%.0f\" y=\"%.0f\" width=\"%.0f\" height=\"%.0f\" fill=\"#eef4fa\" stroke=\"#888\"/>\n", margin, margin,
                 w, h);
@@ -72,7 +55,7 @@ void write_density_svg(std::ostream& out, const ais::DensityGrid& g, const ais::
     out << buf;
   }
   // Scale bar and the frame.
-  const double span = g.nx * g.cell, bar = nice_length(span), bar_px = bar / g.cell * px;
+  const double span = g.nx * g.cell, bar = tools::text::nice_step(span, 5), bar_px = bar / g.cell * px;
   std::snprintf(buf, sizeof buf,
                 "<path d=\"M%.0f %.0fh%.1f\" stroke=\"#000\" stroke-width=\"3\"/><text x=\"%.0f\" y=\"%.0f\">%g m</text>\n", margin,
                 margin + h + 18, bar_px, margin + bar_px + 6, margin + h + 22, bar);

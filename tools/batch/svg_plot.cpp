@@ -6,39 +6,17 @@
 #include <sstream>
 
 #include "stats/descriptive.hpp"
+#include "tools/text/svg.hpp"
 
 namespace forehand::tools {
 
 namespace {
-
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
 
 std::string f(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.1f", v);
   return b;
 }
-
-// A "nice" tick step (1, 2 or 5 x 10^k) giving about `n` ticks over `span`.
-double tick_step(double span, int n) {
-  const double raw = span / n;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
-}
-
-const char* kColours[] = {"#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860"};
 
 }  // namespace
 
@@ -57,7 +35,7 @@ std::string box_strip_svg(const std::string& title, const std::string& y_label, 
     lo = c - 1;
     hi = c + 1;
   }
-  const double step = tick_step(hi - lo, 6);
+  const double step = text::nice_step(hi - lo, 6);
   lo = std::floor(lo / step) * step;
   hi = std::ceil(hi / step) * step;
   auto y = [&](double v) { return top + (H - top - bottom) * (1 - (v - lo) / (hi - lo)); };
@@ -67,7 +45,7 @@ std::string box_strip_svg(const std::string& title, const std::string& y_label, 
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W << " " << H
      << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  os << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << esc(title) << "</text>\n";
+  os << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << text::xml_escape(title) << "</text>\n";
   for (double t = lo; t <= hi + step / 2; t += step) {
     os << "<line x1=\"" << left << "\" x2=\"" << W - right << "\" y1=\"" << f(y(t)) << "\" y2=\"" << f(y(t))
        << "\" stroke=\"#e4e4e4\"/>\n";
@@ -76,17 +54,17 @@ std::string box_strip_svg(const std::string& title, const std::string& y_label, 
     os << "<text x=\"" << left - 6 << "\" y=\"" << f(y(t) + 4) << "\" text-anchor=\"end\">" << lab << "</text>\n";
   }
   os << "<line x1=\"" << left << "\" x2=\"" << left << "\" y1=\"" << top << "\" y2=\"" << H - bottom << "\" stroke=\"#444\"/>\n";
-  os << "<text transform=\"translate(16," << (top + H - bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << esc(y_label)
+  os << "<text transform=\"translate(16," << (top + H - bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << text::xml_escape(y_label)
      << "</text>\n";
   for (size_t gi = 0; gi < groups.size(); ++gi) {
     const auto& g = groups[gi];
-    const char* colour = kColours[gi % std::size(kColours)];
+    const char* colour = text::kSeriesColours[gi % std::size(text::kSeriesColours)];
     const double cx = left + band * (static_cast<double>(gi) + 0.5);
     const double bw = std::min(60.0, band * 0.3);
     std::vector<double> v = g.values;
     std::sort(v.begin(), v.end());
     const auto m = stats::mean(v);
-    os << "<text x=\"" << f(cx) << "\" y=\"" << H - bottom + 20 << "\" text-anchor=\"middle\">" << esc(g.name) << "</text>\n";
+    os << "<text x=\"" << f(cx) << "\" y=\"" << H - bottom + 20 << "\" text-anchor=\"middle\">" << text::xml_escape(g.name) << "</text>\n";
     os << "<text x=\"" << f(cx) << "\" y=\"" << H - bottom + 36 << "\" text-anchor=\"middle\" fill=\"#666\">n = " << v.size();
     if (m) os << ", mean " << f(*m);
     os << "</text>\n";

@@ -16,6 +16,7 @@ void add_view(CLI::App& app, int& exit_code);
 void add_batch(CLI::App& app, int& exit_code);
 void add_stop(CLI::App& app, int& exit_code);
 void add_log(CLI::App& app, int& exit_code);
+void add_plot(CLI::App& app, int& exit_code);
 void add_mission(CLI::App& app, int& exit_code);
 void add_ais(CLI::App& app, int& exit_code);
 

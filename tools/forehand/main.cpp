@@ -1,5 +1,5 @@
 // forehand: the user's command line. Subcommands: run, launch, deploy, return, station, allstop,
-// status, stop, encounters, colregs, replay, batch, log, mission, ais.
+// status, stop, encounters, colregs, replay, batch, log, plot, mission, ais.
 #include <algorithm>
 #include <iostream>
 
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       "  forehand replay runs/alpha1 -o alpha1.html             # self-contained HTML replay of a run\n"
       "  forehand batch missions/experiments/batch6.yaml -j 2   # an experiment's runs, with statistics\n"
       "  forehand log info runs/alpha1                          # channels of every log (like alogscan); csv, clip, grep\n"
+      "  forehand plot runs/alpha1 henry:NAV.heading -o h.svg   # any fields over time, the helm mode shaded (like alogview)\n"
       "  forehand mission traffic --vessels 100 -o t100.yaml    # generate a mission: N vessels on crossing routes\n"
       "  forehand ais density feed.nmea --cell 50 -o map.svg    # recorded AIS: info, import to a traffic file, density maps\n"
       "Run 'forehand <subcommand> --help' for each one's options.");
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   forehand::cli::add_batch(app, exit_code);
   forehand::cli::add_stop(app, exit_code);
   forehand::cli::add_log(app, exit_code);
+  forehand::cli::add_plot(app, exit_code);
   forehand::cli::add_mission(app, exit_code);
   forehand::cli::add_ais(app, exit_code);
   // CLI11 would say only that an argument was not expected; name the subcommand and the choices.

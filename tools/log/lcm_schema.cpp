@@ -17,13 +17,14 @@ const std::set<std::string>& primitives() {
 }
 bool is_primitive(const std::string& t) { return primitives().count(t) > 0; }
 
-// Tokens of an .lcm text with their line numbers; // and /* */ comments dropped.
+// Tokens of an .lcm text with their line numbers; /* */ comments dropped, each line's // comment
+// kept aside in `comments` (a member's comment says its unit).
 struct Token {
   std::string text;
   int line = 0;
 };
 
-std::vector<Token> tokenize(const std::string& s, const std::string& name) {
+std::vector<Token> tokenize(const std::string& s, const std::string& name, std::map<int, std::string>& comments) {
   std::vector<Token> out;
   int line = 1;
   for (size_t i = 0; i < s.size();) {
@@ -34,7 +35,10 @@ std::vector<Token> tokenize(const std::string& s, const std::string& name) {
     } else if (std::isspace(static_cast<unsigned char>(c))) {
       ++i;
     } else if (s.compare(i, 2, "//") == 0) {
+      const size_t from = i + 2;
       while (i < s.size() && s[i] != '\n') ++i;
+      const size_t first = s.find_first_not_of(" \t", from);
+      if (first != std::string::npos && first < i) comments[line] = s.substr(first, i - first);
     } else if (s.compare(i, 2, "/*") == 0) {
       const size_t end = s.find("*/", i + 2);
       if (end == std::string::npos) throw SchemaError(name + ":" + std::to_string(line) + ": comment never closed");
@@ -93,7 +97,8 @@ int64_t lcm_hash_string(int64_t v, const std::string& s) {
 }
 
 void LcmSchema::add(const std::string& text, const std::string& name) {
-  const std::vector<Token> t = tokenize(text, name);
+  std::map<int, std::string> comments;
+  const std::vector<Token> t = tokenize(text, name, comments);
   size_t i = 0;
   auto where = [&](size_t k) { return name + ":" + std::to_string(k < t.size() ? t[k].line : (t.empty() ? 1 : t.back().line)); };
   auto expect = [&](const std::string& what) {
@@ -137,6 +142,8 @@ void LcmSchema::add(const std::string& text, const std::string& name) {
         m.dims.push_back(d);
         expect("]");
       }
+      const auto comment = i < t.size() ? comments.find(t[i].line) : comments.end();  // on the line of its ';'
+      if (comment != comments.end()) m.comment = comment->second;
       expect(";");
       s.members.push_back(m);
     }

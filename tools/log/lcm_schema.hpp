@@ -33,6 +33,7 @@ struct LcmMember {
   std::string name;
   std::string type;  // a primitive ("double") or a struct's full name ("fhmsg.node_report_t")
   std::vector<LcmDimension> dims;
+  std::string comment;  // the // comment on its line ("metres per second (>= 0)"), "" when none
 };
 
 struct LcmStruct {

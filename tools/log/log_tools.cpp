@@ -79,6 +79,13 @@ void flatten_into(const nlohmann::ordered_json& v, const std::string& prefix, nl
 
 }  // namespace
 
+std::string for_each_message(const fs::path& log, const std::function<void(const LoggedMessage&)>& visit) {
+  Walker w(log);
+  Walker::Item it;
+  while (w.next(it)) visit(LoggedMessage{it.ev->channel, it.type, it.fields ? &*it.fields : nullptr, it.t});
+  return w.warning();
+}
+
 nlohmann::ordered_json flatten(const nlohmann::ordered_json& message) {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   flatten_into(message, "", out);

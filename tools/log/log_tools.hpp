@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <optional>
@@ -56,6 +57,19 @@ int64_t clip_log(const std::filesystem::path& log, double from, double to, const
 /// expression `pattern` (ECMAScript). Returns the number printed; throws std::runtime_error for a
 /// bad pattern.
 int64_t grep_log(const std::filesystem::path& log, const std::string& pattern, std::ostream& out, std::string& warning);
+
+struct LcmStruct;
+
+/// One event as every log tool sees it.
+struct LoggedMessage {
+  const std::string& channel;
+  const LcmStruct* type;                  // nullptr: no known fingerprint
+  const nlohmann::ordered_json* fields;   // nullptr: not decodable
+  double t;                               // mission seconds, see above
+};
+/// Hands every intact event of `log` to `visit`, in order, and returns the damage warning (""
+/// when intact). Throws std::runtime_error naming the file when it is not a readable LCM log.
+std::string for_each_message(const std::filesystem::path& log, const std::function<void(const LoggedMessage&)>& visit);
 
 /// The fields of a decoded message flattened for CSV: {"report.x": 1.5, "xs": "[1,2]"}.
 nlohmann::ordered_json flatten(const nlohmann::ordered_json& message);

@@ -19,6 +19,7 @@
 #include "tools/encounters/encounter_report.hpp"
 #include "log/log_reader.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
+#include "vehicles/helm/shown_mode.hpp"
 
 namespace forehand::tools {
 
@@ -86,7 +87,7 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
     t.helm = h;
     t.have_helm = true;
     for (; t.captured < h.waypoints_captured; ++t.captured) t.capture_times.push_back(static_cast<double>(h.utime) * 1e-6);
-    const std::string mode = h.state == "DRIVE" ? h.mode : h.state;
+    const std::string mode = vehicles::shown_mode(h.state, h.mode);
     if (mode != t.last_mode) {
       t.modes.push_back({std::round(static_cast<double>(h.utime) / 1e4) / 100.0, mode});
       t.last_mode = mode;

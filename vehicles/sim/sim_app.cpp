@@ -10,6 +10,7 @@
 #include "clock/clock.hpp"
 #include "marine/sim_reset.hpp"
 #include "vehicles/command_ack.hpp"
+#include "vehicles/helm/shown_mode.hpp"
 #include "mission/yaml_fields.hpp"
 
 namespace forehand::vehicles {
@@ -49,7 +50,7 @@ void SimApp::on_attach(app::Bus& bus) {
     ++actuations_;
   });
   bus.subscribe<fhmsg::helm_state_t>("HELM_STATE", [this](const fhmsg::helm_state_t& m) {
-    helm_mode_ = m.state == "DRIVE" ? m.mode : m.state;
+    helm_mode_ = shown_mode(m.state, m.mode);
     helm_allstop_ = m.allstop;
   });
   bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) { on_command(c); });
