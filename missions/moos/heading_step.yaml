@@ -1,0 +1,28 @@
+# The textbook heading step (MOOS-IvP's uSimMarine + pMarinePID + pHelmIvP test case), written
+# plainly: henry holds heading 90 at 2 m/s, and at 40 s the script pokes the heading to 180.
+#   forehand run missions/moos/heading_step.yaml
+#   forehand plot RUN_DIR henry:NAV.heading henry:DESIRED.heading -o heading.svg
+name: heading_step
+id: moos-heading-step
+duration: 80
+seed: 1
+warp: 10
+shoreside_port: 7660
+script:
+  - {at: 5, vessel: henry, command: DEPLOY}
+  - {at: 40, vessel: henry, command: POKE, args: [helm.behaviors.const_hdg.heading=180]}
+
+vessels:
+  - name: henry
+    type: kayak
+    port: 7661
+    start: {x: 0, y: 0, heading: 90, speed: 0}
+    apps: [sim, pid, helm, bridge]
+    sim: {rate: 10, turn_rate: 70, thrust_factor: 20, max_deceleration: 0.5}
+    pid: {rate: 10, yaw_pid_kp: 0.4, yaw_pid_kd: 0.1, yaw_pid_ki: 0, speed_factor: 20}
+    helm:
+      rate: 4
+      domain: {course_min: 0, course_max: 359, course_step: 1, speed_min: 0, speed_max: 5, speed_step: 0.2}
+      behaviors:
+        - {type: constant_heading, name: const_hdg, mode: SURVEYING, heading: 90}
+        - {type: constant_speed, name: const_spd, mode: SURVEYING, speed: 2}
