@@ -5,6 +5,31 @@
 
 namespace forehand::marine {
 
+StepInput step_input(double heading_before, double speed_before, double heading_after, double speed_after, double t_step,
+                     double duration) {
+  StepInput in;
+  in.start = {0, 0, heading_before, speed_before};
+  in.heading_before = heading_before;
+  in.speed_before = speed_before;
+  in.heading_after = heading_after;
+  in.speed_after = speed_after;
+  in.t_step = t_step;
+  in.duration = duration;
+  return in;
+}
+
+std::vector<Sample> headings(const std::vector<StepSample>& run) {
+  std::vector<Sample> out;
+  for (const auto& s : run) out.push_back({s.t, s.state.heading});
+  return out;
+}
+
+std::vector<Sample> speeds(const std::vector<StepSample>& run) {
+  std::vector<Sample> out;
+  for (const auto& s : run) out.push_back({s.t, s.state.speed});
+  return out;
+}
+
 std::vector<StepSample> run_step(const StepInput& in) {
   if (!(in.dt > 0)) throw std::invalid_argument("dt must be > 0");
   MarinePid pid(in.pid);

@@ -7,6 +7,7 @@
 
 #include "marine/pid.hpp"
 #include "marine/sim_model.hpp"
+#include "marine/step_response.hpp"
 
 namespace forehand::marine {
 
@@ -28,8 +29,17 @@ struct StepSample {
   SimState state;
 };
 
+/// A step of the classic parameters (MISSION.md's sim and PID): the vessel at the origin already
+/// on (heading_before, speed_before), the desired values stepping to the `after` ones at t_step.
+StepInput step_input(double heading_before, double speed_before, double heading_after, double speed_after, double t_step,
+                     double duration);
+
 /// Runs from t = 0 to `duration`: each period the sim iterates first with the actuation the PID
 /// produced the period before, then the PID. Throws std::invalid_argument for dt <= 0.
 std::vector<StepSample> run_step(const StepInput& in);
+
+/// The headings (degrees) and speeds (m/s) of run_step's samples.
+std::vector<Sample> headings(const std::vector<StepSample>& run);
+std::vector<Sample> speeds(const std::vector<StepSample>& run);
 
 }  // namespace forehand::marine

@@ -109,15 +109,8 @@ TEST(MoosCases, HeadingStep90To180At2Mps) {
 
   // The same step with the sim and PID coupled directly, as the hosts deliver: the full stack
   // (helm at 4 Hz, its ZAIC peak, the bus) must answer like the math, within 0.3 s and 1.5 deg.
-  marine::StepInput in;
-  in.start = {0, 0, 90, 2};
-  in.heading_before = 90;
-  in.heading_after = 180;
-  in.speed_before = in.speed_after = 2;
-  in.t_step = 10;
-  in.duration = 40;
-  std::vector<Sample> model;
-  for (const auto& s : marine::run_step(in)) model.push_back({s.t, s.state.heading});
+  const marine::StepInput in = marine::step_input(90, 2, 180, 2, 10, 40);
+  const std::vector<Sample> model = marine::headings(marine::run_step(in));
   const double model_rise = *marine::first_crossing(model, in.t_step, 170, true) - in.t_step;
   const double model_over = marine::overshoot(model, in.t_step, 180, true);
   EXPECT_NEAR(rise, model_rise, 0.3);
@@ -152,15 +145,8 @@ TEST(MoosCases, SpeedStep4To1To4Mps) {
   // period: as the sim and PID coupled directly do, within 0.3 s (the helm and the bus add a step).
   const auto at_4 = marine::first_crossing(speed, up, 3.95, true);
   ASSERT_TRUE(at_4);
-  marine::StepInput in;
-  in.start = {0, 0, 90, 1};
-  in.heading_before = in.heading_after = 90;
-  in.speed_before = 1;
-  in.speed_after = 4;
-  in.t_step = 10;
-  in.duration = 20;
-  std::vector<Sample> model;
-  for (const auto& s : marine::run_step(in)) model.push_back({s.t, s.state.speed});
+  const marine::StepInput in = marine::step_input(90, 1, 90, 4, 10, 20);
+  const std::vector<Sample> model = marine::speeds(marine::run_step(in));
   const double model_up = *marine::first_crossing(model, in.t_step, 3.95, true) - in.t_step;
   EXPECT_NEAR(*at_4 - up, model_up, 0.3);
   EXPECT_LT(marine::overshoot(speed, up, 4.0, true), 0.01);

@@ -24,16 +24,9 @@ struct StepFigures {
 };
 
 StepFigures heading_step(bool same_step_nav) {
-  StepInput in;  // the classic uSimMarine and pMarinePID values (MISSION.md), as missions/moos/ uses
-  in.start = {0, 0, 90, 2};
-  in.heading_before = 90;
-  in.heading_after = 180;
-  in.speed_before = in.speed_after = 2;
-  in.t_step = 10;
-  in.duration = 40;
+  StepInput in = step_input(90, 2, 180, 2, 10, 40);  // the classic sim and PID values, as missions/moos/ uses
   in.same_step_nav = same_step_nav;
-  std::vector<Sample> heading;
-  for (const auto& s : run_step(in)) heading.push_back({s.t, s.state.heading});
+  const std::vector<Sample> heading = headings(run_step(in));
   const auto rise = first_crossing(heading, in.t_step, 170, true);
   EXPECT_TRUE(rise) << "never reached 170";
   return {rise ? *rise - in.t_step : 0, overshoot(heading, in.t_step, 180, true)};
