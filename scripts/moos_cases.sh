@@ -3,9 +3,11 @@
 # through their scenario tests (tests/scenarios/moos_cases_test.cpp computes and asserts the figures
 # from each run's log), prints the figures table and the sim/PID timing measurement
 # (tests/unit/marine/loop_timing_test.cpp), and draws the cases with forehand plot into docs/.
-#   scripts/moos_cases.sh
+#   scripts/moos_cases.sh            print the figures, redraw docs/moos_*.svg
+#   scripts/moos_cases.sh --check    also fail unless every table row printed is in README.md
 set -euo pipefail
 cd "$(dirname "$0")/.."
+check=${1:-}
 scripts/setup.sh forehand unit_tests > /dev/null
 RUNS=build/moos_cases
 rm -rf "$RUNS"
@@ -35,3 +37,11 @@ plot "$RUNS/speed_step" henry:NAV.speed henry:DESIRED.speed \
   --title "speed step 4 -> 1 -> 4 m/s (missions/moos/speed_step.yaml)" -o docs/moos_speed_step.svg
 plot "$RUNS/waypoint_loop" henry:NAV.heading henry:NAV.speed --to 330 \
   --title "waypoint loop at 2 m/s (missions/moos/waypoint_loop.yaml)" -o docs/moos_waypoint_loop.svg
+if [ "$check" = --check ]; then
+  missing=0
+  while IFS= read -r row; do
+    grep -qxF -- "$row" README.md || { echo "moos_cases: not in README.md: $row" >&2; missing=1; }
+  done < <(echo "$out" | sed -n 's/^\(MOOS-CASE\|LOOP-TIMING\) | \(.*\) | \(.*\) | \(.*\) |$/| \2 | \3 | \4 |/p')
+  [ "$missing" = 0 ] && echo "README.md holds every row"
+  exit "$missing"
+fi
