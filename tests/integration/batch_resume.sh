@@ -7,22 +7,27 @@ EXP="$SRC/tests/integration/fixtures/batch_small.yaml"
 OUT="$WORK/b"
 count_rows() { { find "$OUT/runs" -name row.json 2> /dev/null || true; } | wc -l; }
 count_dirs() { { find "$OUT/runs" -mindepth 1 -maxdepth 1 -type d 2> /dev/null || true; } | wc -l; }
-setsid "$BIN/forehand" batch "$EXP" --jobs 1 --out "$OUT" -q > "$WORK/first.txt" 2>&1 &
-pid=$!
-# Wait (bounded, not timed) for one finished run and a second run directory in progress.
-for _ in $(seq 1200); do
+# A run takes well under a second, so the kill may land between two runs rather than inside one:
+# then the whole first phase is tried again (at most 5 times).
+for attempt in 1 2 3 4 5; do
+  rm -rf "$OUT"
+  setsid "$BIN/forehand" batch "$EXP" --jobs 1 --out "$OUT" -q > "$WORK/first.txt" 2>&1 &
+  pid=$!
+  # Wait (bounded, not timed) for one finished run and a second run directory in progress.
+  for _ in $(seq 1200); do
+    finished=$(count_rows)
+    started=$(count_dirs)
+    [ "$finished" -ge 1 ] && [ "$started" -gt "$finished" ] && break
+    kill -0 "$pid" 2> /dev/null || fail "the batch ended before it could be killed: $(cat "$WORK/first.txt")"
+    sleep 0.1
+  done
+  kill -KILL -- "-$pid"
+  wait "$pid" 2> /dev/null || true
   finished=$(count_rows)
   started=$(count_dirs)
-  [ "$finished" -ge 1 ] && [ "$started" -gt "$finished" ] && break
-  kill -0 "$pid" 2> /dev/null || fail "the batch ended before it could be killed: $(cat "$WORK/first.txt")"
-  sleep 0.1
+  [ "$finished" -ge 1 ] && [ "$finished" -lt 4 ] && [ "$started" -gt "$finished" ] && break
+  [ "$attempt" -lt 5 ] || fail "5 kills, none inside a run: $finished finished, $started started at the last"
 done
-kill -KILL -- "-$pid"
-wait "$pid" 2> /dev/null || true
-finished=$(count_rows)
-started=$(count_dirs)
-[ "$finished" -ge 1 ] && [ "$finished" -lt 4 ] || fail "expected 1-3 finished runs at the kill, found $finished"
-[ "$started" -gt "$finished" ] || fail "no half-written run at the kill"
 [ ! -e "$OUT/runs.csv" ] || fail "runs.csv written by a killed batch"
 mkdir "$WORK/before"
 for r in "$OUT"/runs/*/row.json; do cp -p "$r" "$WORK/before/$(basename "$(dirname "$r")").json"; done
