@@ -17,7 +17,7 @@ echo "live traffic missions at warp 1, $secs mission s each (seed 1); $(date -u 
 printf "%5s %6s %12s %7s %12s %14s %11s\n" N procs worst_ratio cores "RSS sum MiB" "largest MiB" encounters
 best=0
 for n in "${ns[@]}"; do
-  build/bin/forehand mission traffic --vessels "$n" --seed 1 --duration "$secs" -o "$out/t$n.yaml"
+  build/bin/forehand mission traffic --vessels "$n" --seed 1 --duration "$secs" -o "$out/t$n.yaml" > /dev/null
   /usr/bin/time -f "%U %S %e" -o "$out/time.$n" build/bin/forehand launch "$out/t$n.yaml" --warp 1 \
     --out "$out/run$n" -q > "$out/launch$n.log" 2>&1 || true
   if [ ! -f "$out/run$n/summary.json" ]; then
