@@ -1,4 +1,5 @@
 #include "log/log_file_writer.hpp"
+#include "log/log_format.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,11 +10,9 @@ namespace forehand::logs {
 
 namespace {
 
-// The lcm-logger event header (as log_reader.cpp reads it): sync word, event number, timestamp,
-// channel and data lengths, all big-endian.
-constexpr uint32_t kSyncWord = 0xEDA1DA01;
-constexpr size_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
-constexpr size_t kMaxChannelLength = 999;  // LCM's reader (and LogReader) refuse 1000 and more
+using format::kHeaderBytes;
+using format::kSyncWord;
+constexpr size_t kMaxChannelLength = format::kMaxChannelBytes;
 
 unsigned char* put_big_endian(unsigned char* p, uint64_t v, int n) {
   for (int i = n - 1; i >= 0; --i) {

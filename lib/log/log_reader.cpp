@@ -1,4 +1,5 @@
 #include "log/log_reader.hpp"
+#include "log/log_format.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,11 +13,9 @@ namespace forehand::logs {
 
 namespace {
 
-// The lcm-logger event header: sync word, event number, timestamp, channel and data lengths,
-// all big-endian.
-constexpr uint32_t kSyncWord = 0xEDA1DA01;
-constexpr int64_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
-constexpr int32_t kMaxChannelLength = 1000;  // lcm::LogFile rejects longer (or empty) channels
+constexpr uint32_t kSyncWord = format::kSyncWord;
+constexpr int64_t kHeaderBytes = static_cast<int64_t>(format::kHeaderBytes);
+constexpr int32_t kMaxChannelLength = static_cast<int32_t>(format::kMaxChannelBytes) + 1;  // the first length refused
 // The read window: a long run's log has millions of small events, read in a few big reads.
 constexpr size_t kWindowBytes = size_t{1} << 20;
 

@@ -161,10 +161,11 @@ int launch(const mission::Mission& m, const std::string& mission_file, const Run
   pid_t logger_group = 0;
   for (const auto& [name, port] : communities) {
     Child c{"loggers", "logger", -1, true, 0, dir.apps() / ("logger_" + name + ".log"), -1, {}};
-    const std::string logger = host::uses_liblcm_receiver() ? "lcm-logger" : (opt.bin_dir / "forehand-logger").string();
+    const bool liblcm = host::uses_liblcm_receiver();
+    const std::string logger = liblcm ? "lcm-logger" : (opt.bin_dir / "forehand-logger").string();
     std::vector<std::string> argv{logger, "--flush-interval=200", "--lcm-url=" + mission::udpm_url(m, port) + "&recv_buf_size=4194304",
                                   dir.log_of(name).string()};
-    if (host::uses_liblcm_receiver()) argv.insert(argv.begin() + 1, {"-q", "-f"});
+    if (liblcm) argv.insert(argv.begin() + 1, {"-q", "-f"});
     c.pid = spawn(argv,
                   c.output, logger_group);
     if (logger_group == 0) logger_group = c.pid;
