@@ -140,13 +140,30 @@ def live(work, address, abe_sim_pid):
         r = b.evaluate("(() => { const r = document.getElementById('map').getBoundingClientRect();"
                        " return [r.left + r.width / 2, r.top + 0.9 * r.height]; })()")
         b.drag(r[0], r[1], r[0] + 12, r[1])
-        time.sleep(0.3)
+        # The Fit button shows the hold; then two animation frames, so the panned view is drawn
+        # before the first shot (a loaded machine may take longer than a fixed pause).
+        b.wait_for("document.getElementById('fit').getAttribute('aria-pressed') === 'false'", timeout=10,
+                   what="the view held after the drag (Fit no longer pressed)")
+        frames = "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))"
+        b.evaluate(frames)
         shot3, shot4 = os.path.join(work, "live3.png"), os.path.join(work, "live4.png")
-        b.screenshot(shot3)
-        st3 = fleet_states(b)
-        time.sleep(2.5)
-        b.screenshot(shot4)
-        st4 = fleet_states(b)
+        # A warning line appearing in the header between the shots makes the map shorter and
+        # moves every vessel's pixels, abe's too: take the pair again with the map the same size.
+        box = "(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return [r.width, r.height]; })()"
+        for attempt in range(3):
+            box3 = b.evaluate(box)
+            b.screenshot(shot3)
+            st3 = fleet_states(b)
+            time.sleep(2.5)
+            b.evaluate(frames)
+            b.screenshot(shot4)
+            st4 = fleet_states(b)
+            box4 = b.evaluate(box)
+            if box3 == box4:
+                break
+            print(f"  the map changed size between the shots ({box3} -> {box4}): again")
+        if b.evaluate("document.getElementById('fit').getAttribute('aria-pressed')") != "false":
+            fail("the view went back to fitting the fleet by itself between the shots")
         px3, px4 = pixels_by_colour(shot3, colours.values()), pixels_by_colour(shot4, colours.values())
         for name, colour in colours.items():
             moved = own_changes(px3, px4, colour, colours.values())
