@@ -84,7 +84,9 @@ def reproduction(folder, timing):
         s = load(out)
         runs, wall = times.get(name, ("?", "?"))
         print("## Batch %d\n" % n)
-        print("%s runs per group at most, %s s wall.\n" % (runs, wall))
+        sizes = " + ".join("%d %s" % (g["n"], g["group"]) for g in s["metrics"][0]["groups"])
+        size = ("every run (%s)" if runs == "all" else "at most %s runs per group (%%s)" % runs) % sizes
+        print("%s, %s s wall.\n" % (size[0].upper() + size[1:], wall))
         print(table(s, REPRODUCTION_ROWS))
         print()
         for svg in ("encounters.svg", "encounters_per_transit.svg", "encounters_moos.svg", "encounter_cpa.svg"):
