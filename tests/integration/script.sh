@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # The mission script (uTimerScript) runs alike on both hosts: tests/integration/fixtures/
 # scripted.yaml deploys henry at 5 s, calls it home at 40 s and puts it on station 10 s after its
-# helm first reports RETURNING. In-process and launched (real processes, warp 20, in a network
+# helm first reports RETURNING. In-process and launched (real processes, warp 10, in a network
 # namespace of its own), henry's helm changes mode at the same mission times (within 1 s: the
-# process host's timing), and the script's commands are in the shoreside log.
+# process host's timing; at the fixture's warp 20 that was 50 ms of wall time, which a loaded
+# machine missed), and the script's commands are in the shoreside log.
 source "$(dirname "$0")/lib.sh"
 in_own_netns "$@"
 export FOREHAND_STATE_DIR="$WORK/state"
 M="$SRC/tests/integration/fixtures/scripted.yaml"
 "$BIN/forehand" run "$M" --out "$WORK/inproc" -q > /dev/null || fail "forehand run failed"
-"$BIN/forehand" launch "$M" --out "$WORK/launched" -q > "$WORK/launch.txt" 2>&1 || fail "launch failed: $(cat "$WORK/launch.txt")"
+"$BIN/forehand" launch "$M" --warp 10 --out "$WORK/launched" -q > "$WORK/launch.txt" 2>&1 || fail "launch failed: $(cat "$WORK/launch.txt")"
 python3 - "$WORK/inproc/summary.json" "$WORK/launched/summary.json" <<'PY' || fail "the two hosts disagree"
 import json, sys
 a, b = (json.load(open(p))["vessels"]["henry"]["modes"] for p in sys.argv[1:])
