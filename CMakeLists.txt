@@ -8,9 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# compile_commands.json: tests/structure/ compiles probes with each target's real flags.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FOREHAND_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# No fused multiply-add anywhere: every operation rounds as written, so x86-64 (whose baseline and
+# AVX2 builds have no FMA) and aarch64 (which has it) compute the same bits.
+add_compile_options(-ffp-contract=off)
 if(FOREHAND_WERROR)
   # Generated LCM code trips -Wmaybe-uninitialized at -O2 even as a SYSTEM include (PLATFORM.md).
   add_compile_options(-Werror -Wno-maybe-uninitialized)
@@ -22,6 +27,7 @@ if(FOREHAND_WERROR)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/Structure.cmake)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(lib)
@@ -42,3 +48,5 @@ option(FOREHAND_BENCH "Build the benchmarks in bench/" ON)
 if(FOREHAND_BENCH)
   add_subdirectory(bench)
 endif()
+# Last: every target's folder checked against the rules, and its include roots given.
+forehand_check_structure()

@@ -1,13 +1,16 @@
 # forehand_core: math and configuration, free of any transport (no LCM, no DDS).
-file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
-  geom/*.cpp marine/*.cpp ivp/*.cpp mission/*.cpp clock/*.cpp waypoint/*.cpp util/*.cpp
-  fleet/*.cpp encounter/*.cpp comms/*.cpp cpa/*.cpp colregs/*.cpp density/*.cpp contacts/*.cpp stats/*.cpp ais/*.cpp)
+# Each library's areas are its include root (cmake/Structure.cmake): a new area is one word here.
+set(CORE_AREAS geom marine ivp mission clock waypoint util fleet encounter comms cpa colregs density contacts stats ais)
+list(TRANSFORM CORE_AREAS APPEND /*.cpp OUTPUT_VARIABLE CORE_GLOBS)
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CORE_GLOBS})
 add_library(forehand_core STATIC ${CORE_SOURCES})
+forehand_include_root(forehand_core core ${CMAKE_CURRENT_SOURCE_DIR} ${CORE_AREAS})
+# No LCM, no DDS: its targets' builds cannot include LCM's headers (Structure.cmake).
+set_target_properties(forehand_core PROPERTIES FOREHAND_TRANSPORT_FREE ON)
 # The helm's per-cell loops (CPA grids and their grading, ZAIC peaks) are selects between values computed
 # unconditionally; GCC vectorises them only when it may ignore floating-point trap flags.
 # Values are unchanged (no reassociation, no fast-math): nothing here reads the flags.
 set_source_files_properties(cpa/cpa.cpp ivp/zaic_peak.cpp colregs/objective.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
-target_include_directories(forehand_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Boost::headers for Boost.Math (header-only): the t, non-central t and binomial distributions in lib/stats.
 target_link_libraries(forehand_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
 # GeographicLib (Debian libgeographiclib-dev) for lib/ais's local frame.
@@ -15,9 +18,11 @@ target_include_directories(forehand_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_D
 target_link_libraries(forehand_core PUBLIC ${GeographicLib_LIBRARIES})
 
 # forehand_runtime: the app model and the two hosts (LCM udpm / memq), log reading and writing.
-file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS app/*.cpp host/*.cpp log/*.cpp)
+set(RUNTIME_AREAS app host log)
+list(TRANSFORM RUNTIME_AREAS APPEND /*.cpp OUTPUT_VARIABLE RUNTIME_GLOBS)
+file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS ${RUNTIME_GLOBS})
 add_library(forehand_runtime STATIC ${RUNTIME_SOURCES})
-target_include_directories(forehand_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+forehand_include_root(forehand_runtime runtime ${CMAKE_CURRENT_SOURCE_DIR} ${RUNTIME_AREAS})
 target_link_libraries(forehand_runtime PUBLIC forehand_core fh_lcmtypes Threads::Threads)
 
 add_subdirectory(dds)

@@ -14,7 +14,8 @@ PACKAGES=(build-essential cmake pkg-config liblcm-dev liblcm-bin libeigen3-dev c
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libboost-dev iproute2 python3 python3-yaml time
           libgeographiclib-dev gpsd-clients  # AIS: local frame (GeographicLib; Debian 12 names it libgeographiclib-dev), gpsdecode as a decoding oracle
           chromium fonts-liberation   # headless rendering of the replay page (tests/integration/replay.sh)
-          slurm-wlm munge)            # the one-node Slurm cluster of tests/integration/slurm.sh
+          slurm-wlm munge             # the one-node Slurm cluster of tests/integration/slurm.sh
+          g++-aarch64-linux-gnu file) # scripts/cross_aarch64.sh: lib/ and the apps built for aarch64 onboard computers
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -21,5 +21,16 @@ add_subdirectory(integration)
 
 # Real Cyclone DDS on loopback, in its own binary: only bridges and these tests link DDS.
 add_executable(dds_tests dds/dds_fleet_link_test.cpp)
-target_link_libraries(dds_tests PRIVATE forehand_dds forehand_runtime GTest::gtest_main)
+target_link_libraries(dds_tests PRIVATE forehand_runtime GTest::gtest_main)
+forehand_uses_dds(dds_tests)
 gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# The build's structure rules (cmake/Structure.cmake): include probes compiled with the real
+# targets' flags (compile_commands.json), and the link rules on a small CMake project.
+add_test(NAME structure.rules COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cmake/structure_test.py
+         --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+set_tests_properties(structure.rules PROPERTIES TIMEOUT 300)
+
+# lib/ and every app cross-compiled and linked for aarch64 into build-aarch64/ (scripts/cross_aarch64.sh).
+add_test(NAME cross.aarch64 COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cross_aarch64.sh)
+set_tests_properties(cross.aarch64 PROPERTIES LABELS "long;cross" TIMEOUT 5400 RUN_SERIAL TRUE)

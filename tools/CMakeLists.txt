@@ -13,7 +13,6 @@ add_custom_command(
   VERBATIM)
 set_source_files_properties(${LCM_SCHEMA_CPP} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 add_library(forehand_tools STATIC ${TOOL_SOURCES} ${LCM_SCHEMA_CPP})
-target_include_directories(forehand_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forehand_tools PUBLIC forehand_apps forehand_shoreside forehand_fleet_page)
 
 add_subdirectory(forehand)

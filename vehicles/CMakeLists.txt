@@ -2,7 +2,6 @@
 file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 list(FILTER APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(forehand_apps STATIC ${APP_SOURCES})
-target_include_directories(forehand_apps PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forehand_apps PUBLIC forehand_runtime)
 
 foreach(app sim pid helm density)
@@ -12,4 +11,5 @@ endforeach()
 
 # The bridge is the only vessel app that links Cyclone DDS.
 add_executable(forehand-bridge bridge/main.cpp)
-target_link_libraries(forehand-bridge PRIVATE forehand_apps forehand_dds)
+target_link_libraries(forehand-bridge PRIVATE forehand_apps)
+forehand_uses_dds(forehand-bridge)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ivp/zaic_peak.hpp"
+#include "util/clones.hpp"
 
 namespace forehand::colregs {
 
@@ -29,7 +30,7 @@ double graded(double cpa, double min_u, double max_u, double base) {
 
 // cpa_utility / overtaking_utility with a given base (25 or 15) over a whole grid, in place
 // (built for AVX2 and for any x86-64, same bits).
-__attribute__((target_clones("avx2", "default")))
+FOREHAND_AVX2_CLONES
 ivp::Grid graded(ivp::Grid cpa, double min_u, double max_u, double base) {
   for (Eigen::Index k = 0; k < cpa.size(); ++k) cpa(k) = graded(cpa(k), min_u, max_u, base);
   return cpa;

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/clones.hpp"
+
 namespace forehand::cpa {
 
 namespace {
@@ -127,7 +129,7 @@ BeamPassing CpaEngine::beam_passing(const geom::Vec2& unit, double speed) const 
 
 // Built for AVX2 and for any x86-64, picked at load time (same bits: no FMA, every operation rounds
 // as written): AvdColregs builds a few of these grids per helm iteration.
-__attribute__((target_clones("avx2", "default")))
+FOREHAND_AVX2_CLONES
 ivp::Grid CpaEngine::cpa_grid(const CourseTable& courses, const ivp::Axis& speed, double horizon) const {
   check_horizon(horizon);
   const int nc = courses.size();

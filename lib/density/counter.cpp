@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "util/clones.hpp"
+
 namespace forehand::density {
 
 namespace {
@@ -125,7 +127,7 @@ void project(const Transit& t, const geom::Vec2& dir, double* p, double* q) {
 
 // Built twice, for AVX2 and for any x86-64, picked at load time: the sweep calls this for every
 // cell of the helm's domain. Both give the same bits (no FMA: every operation rounds as written).
-__attribute__((target_clones("avx2", "default")))
+FOREHAND_AVX2_CLONES
 SpeedCount exact_projected(const Transit& t, const double* p, const double* q, double speed, double duration,
                            double range_limit, double* scratch) {
   SpeedCount out{speed};

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geom/angles.hpp"
+#include "util/clones.hpp"
 
 namespace forehand::ivp {
 
@@ -64,7 +65,7 @@ inline double peak_at(double d, const ZaicPeak& z, double delta, double edge, bo
 
 // Built for AVX2 and for any x86-64 (same bits), as the CPA grid: the Waypoint behavior builds
 // two course lines per helm iteration.
-__attribute__((target_clones("avx2", "default")))
+FOREHAND_AVX2_CLONES
 Line zaic_peak(const Axis& axis, const ZaicPeak& z) {
   check(axis, z);
   const bool peaked = z.peakwidth > 0;
