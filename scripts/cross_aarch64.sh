@@ -20,7 +20,7 @@ targets=()
 for a in "$@"; do
   case "$a" in
     --fresh) fresh=1 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     -*) echo "cross_aarch64.sh: unknown option $a (see --help)" >&2; exit 2 ;;
     *) targets+=("$a") ;;
   esac
@@ -65,8 +65,13 @@ if ((fresh)); then
   find "$OUT" -mindepth 1 -maxdepth 1 ! -name sysroot -exec rm -rf {} +
 fi
 export FOREHAND_AARCH64_SYSROOT=$SYSROOT
+# ccache when there is one (a second run recompiles nothing that did not change).
+launcher=()
+if [ -z "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ] && command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B "$OUT" -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-toolchain.cmake -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DFOREHAND_WERROR=ON -DBUILD_TESTING=OFF -DFOREHAND_BENCH=OFF >/dev/null
+      -DFOREHAND_WERROR=ON -DBUILD_TESTING=OFF -DFOREHAND_BENCH=OFF "${launcher[@]}" >/dev/null
 build_args=()
 for t in "${targets[@]}"; do build_args+=(--target "$t"); done
 cmake --build "$OUT" -j2 "${build_args[@]}"

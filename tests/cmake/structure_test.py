@@ -110,7 +110,7 @@ def run_probe(commands, tmp, index, probe):
         return f"{what} must be allowed, but:\n{r.stderr.strip()[:1500]}"
     if expect == FAIL:
         if r.returncode == 0:
-            return f"{what} built, and the structure forbids it"
+            return f"{what} is allowed, and the structure forbids it"
         if not failed_for_the_rule(include, r.stderr):
             return f"{what} failed, but not for the rule's reason:\n{r.stderr.strip()[:1500]}"
     return None
