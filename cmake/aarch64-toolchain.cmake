@@ -30,3 +30,7 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
 # (glib for liblcm; OpenSSL and iceoryx for libddsc) by -rpath-link, not through ld.so.conf.
 set(CMAKE_EXE_LINKER_FLAGS_INIT
     "-Wl,-rpath-link,${_fh_sysroot}/usr/lib/aarch64-linux-gnu:${_fh_sysroot}/lib/aarch64-linux-gnu")
+
+# Debian's multiarch headers (e.g. Cyclone's dds/features.h) live in usr/include/aarch64-linux-gnu.
+set(CMAKE_C_FLAGS_INIT "-isystem ${_fh_sysroot}/usr/include/aarch64-linux-gnu")
+set(CMAKE_CXX_FLAGS_INIT "-isystem ${_fh_sysroot}/usr/include/aarch64-linux-gnu")
