@@ -19,6 +19,7 @@
 #include "tools/encounters/encounter_report.hpp"
 #include "log/log_reader.hpp"
 #include "shoreside/collisions/collisions_app.hpp"
+#include "vehicles/helm/shown_mode.hpp"
 
 namespace forehand::tools {
 
@@ -43,6 +44,8 @@ struct VesselTally {
   std::map<std::string, int64_t> heard;
   double max_heard_range = -1;
   std::optional<density::LaneExposure> lane;  // when the run tracks this vessel's lane exposure
+  bool keep_track = false;                    // RunTally::keep_nav_tracks
+  std::vector<geom::TrackPoint> track;
 };
 
 // How well each app kept its configured rate, from its APPCASTs (the first 5 s are start-up).
@@ -74,6 +77,10 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
     t.speed_sum += n.speed;
     ++t.nav_count;
     t.final = n;
+    // As read_run_tracks keeps a logged NAV: its own, every value finite.
+    if (t.keep_track && std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.heading) && std::isfinite(n.speed)) {
+      t.track.push_back({static_cast<double>(n.utime) * 1e-6, n.x, n.y, n.heading, n.speed});
+    }
     if (t.lane) t.lane->add(static_cast<double>(n.utime) * 1e-6, geom::Vec2(n.x, n.y));
   } else if (ev.channel == "NODE_REPORT") {
     fhmsg::node_report_t r;
@@ -86,7 +93,7 @@ void tally_vessel(const lcm::LogEvent& ev, const std::string& vessel, VesselTall
     t.helm = h;
     t.have_helm = true;
     for (; t.captured < h.waypoints_captured; ++t.captured) t.capture_times.push_back(static_cast<double>(h.utime) * 1e-6);
-    const std::string mode = h.state == "DRIVE" ? h.mode : h.state;
+    const std::string mode = vehicles::shown_mode(h.state, h.mode);
     if (mode != t.last_mode) {
       t.modes.push_back({std::round(static_cast<double>(h.utime) / 1e4) / 100.0, mode});
       t.last_mode = mode;
@@ -115,7 +122,8 @@ struct RunTally::Shore {
   // The same passes counted as MOOS's uFldCollisionDetect would (sampled ranges), from the
   // shoreside's NODE_REPORTs with the run's own ranges and rate: "encounters_moos" in summary.json.
   encounters::MoosRecomputedEvents moos;
-  explicit Shore(const shoreside::CollisionsConfig& c) : moos(c.params, 1.0 / c.rate) {}
+  std::string semantics;  // what the live detector counted with: "cpa" | "moos"
+  explicit Shore(const shoreside::CollisionsConfig& c) : moos(c.params, 1.0 / c.rate), semantics(c.semantics) {}
 };
 
 struct RunTally::Vessel {
@@ -133,6 +141,16 @@ void RunTally::track_lane(const std::string& vessel, density::ConvexPolygon lane
   const auto it = vessels_.find(vessel);
   if (it == vessels_.end()) throw std::invalid_argument("track_lane: no vessel named '" + vessel + "' in the mission");
   it->second->t.lane.emplace(std::move(lane));
+}
+
+void RunTally::keep_nav_tracks() {
+  for (auto& [name, v] : vessels_) v->t.keep_track = true;
+}
+
+std::map<std::string, std::vector<geom::TrackPoint>> RunTally::take_nav_tracks() {
+  std::map<std::string, std::vector<geom::TrackPoint>> out;
+  for (auto& [name, v] : vessels_) out[name] = std::move(v->t.track);
+  return out;
 }
 
 void RunTally::add(const std::string& community, const lcm::LogEvent& ev) {
@@ -197,6 +215,7 @@ nlohmann::json RunTally::summary(const std::string& host, nlohmann::json warning
   s["vessels"] = vessels;
   s["apps"] = nlohmann::json::object();
   s["encounters"] = encounters::figures_json(shore_->logged.events());
+  s["encounters_semantics"] = shore_->semantics;  // shoreside.collisions.semantics: how "encounters" was counted
   encounters::MoosRecomputedEvents moos = shore_->moos;  // a copy: summary() may be asked again
   moos.finish();
   s["encounters_moos"] = encounters::figures_json(moos.events());
