@@ -152,10 +152,11 @@ ivp::Grid CpaEngine::cpa_grid(const CourseTable& courses, const ivp::Axis& speed
       double t = k2 > 0 ? t_star : 0.0;
       t = std::min(std::max(t, 0.0), horizon);
       const double d2 = t * (k2 * t + k1) + k0;
-      col[i] = d2 > 0 ? d2 : 0.0;
+      // sqrt in the same pass (correctly rounded, as Eigen's packet sqrt was in a second pass over
+      // the grid): this file is built with -fno-math-errno, so it vectorises.
+      col[i] = std::sqrt(d2 > 0 ? d2 : 0.0);
     }
   }
-  out = out.sqrt();  // Eigen's packet sqrt, in place: no errno check per cell
   return out;
 }
 

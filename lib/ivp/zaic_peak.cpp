@@ -45,19 +45,49 @@ double distance_to_summit(double v, const ZaicPeak& z) {
   return z.wrap ? geom::heading_diff(v, z.summit) : std::fabs(v - z.summit);
 }
 
-// The peak at distance d, with branches written as selects so that the loops over a line
-// vectorise (the helm builds several lines per iteration): the same arithmetic as the
-// piecewise definition.
-inline double peak_at(double d, const ZaicPeak& z, double delta, double edge, bool peaked, bool flanked) {
-  double f = z.minutil;
-  // With basewidth == 0 the flank is reached only at d == peakwidth == 0, where it is the edge.
-  // Both sides of each select are computed (a unit divisor stands in for a zero width).
-  const double flank_value = edge - (edge - z.minutil) * (d - z.peakwidth) / (flanked ? z.basewidth : 1.0);
-  const double top_value = z.maxutil - delta * d / (peaked ? z.peakwidth : 1.0);
-  const double flank = flanked ? flank_value : edge;
-  f = d <= z.peakwidth + z.basewidth ? flank : f;
-  f = peaked && d <= z.peakwidth ? top_value : f;
-  return std::min(f, z.maxutil);
+// A peak's constants, copied out of ZaicPeak so that the per-point loops read only locals: with
+// the output written through a pointer the compiler could not otherwise keep them in registers,
+// and the loops would not vectorise.
+struct Shape {
+  double minutil, maxutil, peakwidth;
+  double reach;       // peakwidth + basewidth: beyond it, minutil
+  double top_drop;    // utility lost across the top (summitdelta, or 0 without a top)
+  double edge;        // utility where the top meets the flank: maxutil - top_drop
+  double flank_drop;  // edge - minutil
+  double flank_div;   // basewidth, or 1 standing in for a zero width
+  bool peaked, flanked;
+};
+
+Shape shape_of(const ZaicPeak& z) {
+  Shape s{};
+  s.minutil = z.minutil;
+  s.maxutil = z.maxutil;
+  s.peakwidth = z.peakwidth;
+  s.reach = z.peakwidth + z.basewidth;
+  s.peaked = z.peakwidth > 0;
+  s.flanked = z.basewidth > 0;
+  s.top_drop = s.peaked ? z.summitdelta : 0.0;
+  s.edge = z.maxutil - s.top_drop;
+  s.flank_drop = s.edge - z.minutil;
+  s.flank_div = s.flanked ? z.basewidth : 1.0;
+  return s;
+}
+
+// The peak at distance d: on the top maxutil - top_drop * d / peakwidth, on the flank
+// edge - flank_drop * (d - peakwidth) / basewidth (basewidth == 0 reaches the flank only at
+// d == peakwidth == 0, where it is the edge). Both are "head - num / div" and a point is on one
+// of them, so the operands are selected first and divided once: the same operations, and so the
+// same bits, as evaluating the branch the point is on, with one division per point instead of
+// two. Every branch is a select, so the loops over a line vectorise.
+inline double peak_at(double d, const Shape& s) {
+  const bool on_top = s.peaked && d <= s.peakwidth;
+  const double head = on_top ? s.maxutil : s.edge;
+  const double num = on_top ? s.top_drop * d : s.flank_drop * (d - s.peakwidth);
+  const double div = on_top ? s.peakwidth : s.flank_div;
+  const double value = head - num / div;
+  const double flank = s.flanked ? value : s.edge;
+  const double below_top = d <= s.reach ? flank : s.minutil;
+  return std::min(on_top ? value : below_top, s.maxutil);
 }
 
 }  // namespace
@@ -67,24 +97,25 @@ inline double peak_at(double d, const ZaicPeak& z, double delta, double edge, bo
 __attribute__((target_clones("avx2", "default")))
 Line zaic_peak(const Axis& axis, const ZaicPeak& z) {
   check(axis, z);
-  const bool peaked = z.peakwidth > 0;
-  const bool flanked = z.basewidth > 0;
-  const double delta = peaked ? z.summitdelta : 0.0;
-  const double edge = z.maxutil - delta;
+  const Shape shape = shape_of(z);
   const double low = axis.low;
   const double step = axis.delta();
-  Line out(axis.n);
+  const int n = axis.n;
+  Line out(n);
   double* o = out.data();
-  if (z.wrap && low >= 0 && axis.value(axis.n - 1) <= 360 && axis.high <= 360) {
+  if (z.wrap && low >= 0 && axis.value(n - 1) <= 360 && axis.high <= 360) {
     // Points on the circle: fold the summit into [0, 360) once instead of an fmod per point.
     const double summit = geom::angle360(z.summit);
-    for (int i = 0; i < axis.n; ++i) {
+    for (int i = 0; i < n; ++i) {
       double d = std::fabs((low + i * step) - summit);
       d = d > 180 ? 360 - d : d;
-      o[i] = peak_at(d, z, delta, edge, peaked, flanked);
+      o[i] = peak_at(d, shape);
     }
+  } else if (!z.wrap) {
+    const double summit = z.summit;
+    for (int i = 0; i < n; ++i) o[i] = peak_at(std::fabs((low + i * step) - summit), shape);
   } else {
-    for (int i = 0; i < axis.n; ++i) o[i] = peak_at(distance_to_summit(axis.value(i), z), z, delta, edge, peaked, flanked);
+    for (int i = 0; i < n; ++i) o[i] = peak_at(distance_to_summit(axis.value(i), z), shape);
   }
 
   // Without the insist, a narrow peak between grid points would vanish and the behavior would

@@ -255,6 +255,23 @@ TEST_P(CpaGridMatchesScalar, EveryCell) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// The grid's single vectorised pass (CPA and its square root) against approach() for the same
+// unit vectors, cell by cell and bit for bit: the same operations in the same order.
+TEST_P(CpaGridMatchesScalar, EveryCellBitForBit) {
+  const auto& c = GetParam();
+  const ivp::Domain d;
+  const CourseTable courses(d.course);
+  const CpaEngine e(c.own, c.cn);
+  const ivp::Grid g = e.cpa_grid(courses, d.speed, c.horizon);
+  int differing = 0;
+  for (int ci = 0; ci < d.course.n; ++ci) {
+    for (int si = 0; si < d.speed.n; ++si) {
+      differing += g(ci, si) != e.approach(courses.unit(ci), d.speed.value(si), c.horizon).distance;
+    }
+  }
+  EXPECT_EQ(differing, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Sampled, CpaGridMatchesScalar,
                          ::testing::Values(GridCase{"HeadOn", {0, 0}, Track{{0, 200}, 180, 2}, 120},
                                            GridCase{"Crossing", {10, -5}, Track{{120, 100}, 270, 2}, 120},

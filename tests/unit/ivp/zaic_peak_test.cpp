@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "geom/angles.hpp"
 
 namespace forehand::ivp {
 namespace {
@@ -120,6 +123,67 @@ TEST(ZaicPeakShape, NeverExceedsMaxUtilOrDropsBelowMinUtil) {
   EXPECT_LE(v.maxCoeff(), 20.0);
   EXPECT_GE(v.minCoeff(), 7.0);
 }
+
+// The piecewise definition written out plainly, branch by branch, with the same operations in
+// the same order as the spec's formulas: zaic_peak selects operands and divides once per point
+// (and vectorises), which must give these values bit for bit.
+double plain_peak(double d, const ZaicPeak& z) {
+  const double edge = z.maxutil - (z.peakwidth > 0 ? z.summitdelta : 0.0);
+  double f = z.minutil;
+  if (z.peakwidth > 0 && d <= z.peakwidth) {
+    f = z.maxutil - z.summitdelta * d / z.peakwidth;
+  } else if (d <= z.peakwidth + z.basewidth) {
+    f = z.basewidth > 0 ? edge - (edge - z.minutil) * (d - z.peakwidth) / z.basewidth : edge;
+  }
+  return std::min(f, z.maxutil);
+}
+
+Line plain_line(const Axis& axis, const ZaicPeak& z) {
+  Line out(axis.n);
+  const double summit = z.wrap ? geom::angle360(z.summit) : z.summit;
+  for (int i = 0; i < axis.n; ++i) {
+    double d = std::fabs(axis.value(i) - summit);
+    if (z.wrap && d > 180) d = 360 - d;
+    out(i) = plain_peak(d, z);
+  }
+  return out;
+}
+
+struct BitCase {
+  const char* name;
+  ZaicPeak z;
+  Axis axis;
+};
+
+class ZaicPeakBitForBit : public ::testing::TestWithParam<BitCase> {};
+
+TEST_P(ZaicPeakBitForBit, EqualsThePlainPiecewiseComputation) {
+  const auto& c = GetParam();
+  const Line fast = zaic_peak(c.axis, c.z);
+  const Line plain = plain_line(c.axis, c.z);
+  ASSERT_EQ(fast.size(), plain.size());
+  for (int i = 0; i < c.axis.n; ++i) EXPECT_EQ(fast(i), plain(i)) << "point " << i << " (" << c.axis.value(i) << ")";
+}
+
+// The Waypoint behavior's three peaks at fractional summits (as from a bearing or a heading), and
+// every shape corner: no top, no flank, a flat top, a minutil floor, odd axes with and without wrap.
+INSTANTIATE_TEST_SUITE_P(
+    Shapes, ZaicPeakBitForBit,
+    ::testing::Values(BitCase{"TrackPeak", ZaicPeak{137.61803398875, 0, 180, 0, 0, 100, true}, kCourse},
+                      BitCase{"TrackPeakNearNorth", ZaicPeak{359.9271, 0, 180, 0, 0, 100, true}, kCourse},
+                      BitCase{"TrackPeakNegativeSummit", ZaicPeak{-33.3, 0, 180, 0, 0, 100, true}, kCourse},
+                      BitCase{"HeadingPeak", ZaicPeak{88.123456789, 30, 180, 5, 0, 20, true}, kCourse},
+                      BitCase{"HeadingPeakOnGrid", ZaicPeak{270, 30, 180, 5, 0, 20, true}, kCourse},
+                      BitCase{"SpeedPeak", ZaicPeak{2.7, 1.35, 1.6, 20, 0, 100, false}, kSpeed},
+                      BitCase{"SpeedPeakAtTop", ZaicPeak{5, 2.5, 1.6, 20, 0, 100, false}, kSpeed},
+                      BitCase{"NarrowFlankFloor", ZaicPeak{123.4, 3.3, 7.7, 5, 7, 20, true}, kCourse},
+                      BitCase{"NoFlank", ZaicPeak{2.1, 0.7, 0, 20, 0, 100, false}, kSpeed},
+                      BitCase{"FlatTop", ZaicPeak{1.9, 1, 1.6, 0, 0, 100, false}, kSpeed},
+                      BitCase{"StandOnCourse", ZaicPeak{211.75, 20, 160, 75, 0, 100, true}, kCourse},
+                      BitCase{"FineCourseAxis", ZaicPeak{45.05, 10, 60, 5, 0, 100, true}, Axis{0, 359.5, 720}},
+                      BitCase{"OddLengthAxis", ZaicPeak{0.333, 0.1, 0.25, 10, 1, 99, false}, Axis{-1, 1.2, 23}},
+                      BitCase{"OnePoint", ZaicPeak{0.5, 1, 1, 10, 0, 100, false}, Axis{0.25, 0.25, 1}}),
+    [](const auto& tp) { return std::string(tp.param.name); });
 
 struct BadCase {
   const char* name;
