@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include "ivp/all_finite.hpp"
+
 namespace forehand::ivp {
 
 namespace {
@@ -130,7 +132,7 @@ std::optional<Decision> solve_separable(const Domain& d, const std::vector<Objec
       speed += of.pwt * p.speed;
     }
   }
-  if (!course.allFinite() || !speed.allFinite()) return std::nullopt;
+  if (!all_finite(course) || !all_finite(speed)) return std::nullopt;
   Decision best;
   best.ok = true;
   best.course_index = static_cast<int>(last_max(course));
@@ -176,6 +178,18 @@ Mask allowed_points(const Domain& d, const std::vector<Held>& held, std::vector<
     relaxed.push_back(held[from].of->source + ": " + held[from].c->what);
   }
   return Mask::Constant(d.course.n, d.speed.n, true);
+}
+
+// Sets every point `allowed` rules out to -inf, in place (select() would build a second grid).
+void sink_disallowed(Grid& total, const Mask& allowed) {
+  double* t = total.data();
+  const bool* a = allowed.data();
+  const Eigen::Index n = total.size();
+  const double sunk = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double v = t[k];
+    t[k] = a[k] ? v : sunk;
+  }
 }
 
 Decision decision_at(const Domain& d, const Grid& total, int ci, int si) {
@@ -226,14 +240,16 @@ Decision solve(const Domain& d, const std::vector<Objective>& objectives) {
   // The last maximum in (course, speed) order wins ties: the highest course index holding the
   // maximum, then its highest speed index. Row maxima first (a vectorised pass over the
   // column-major grid), then two short scans, instead of a branchy scan of every cell.
-  if (!total.allFinite()) return argmax_scan(d, total);  // NaN / inf: the cell-by-cell rules
+  if (!all_finite(total)) return argmax_scan(d, total);  // NaN / inf: the cell-by-cell rules
   if (constrained) {
     std::vector<std::string> relaxed;
     const Mask allowed = allowed_points(d, held_constraints(d, objectives), relaxed);
     // Disallowed points sink below every allowed one; the same last-maximum rule then applies.
-    const Grid masked = allowed.select(total, -std::numeric_limits<double>::infinity());
-    const int ci = static_cast<int>(last_max(masked.rowwise().maxCoeff()));
-    const int si = static_cast<int>(last_max(masked.row(ci).transpose()));
+    // In place: the point chosen is an allowed one (allowed_points never allows none), whose sum
+    // is left as it was.
+    sink_disallowed(total, allowed);
+    const int ci = static_cast<int>(last_max(total.rowwise().maxCoeff()));
+    const int si = static_cast<int>(last_max(total.row(ci).transpose()));
     Decision best = decision_at(d, total, ci, si);
     best.relaxed = std::move(relaxed);
     return best;
