@@ -180,15 +180,17 @@ Mask allowed_points(const Domain& d, const std::vector<Held>& held, std::vector<
   return Mask::Constant(d.course.n, d.speed.n, true);
 }
 
-// Sets every point `allowed` rules out to -inf, in place (select() would build a second grid).
+// Sets every point `allowed` rules out to -inf, in place (select() would build a second grid). The
+// mask is read as bytes (a bool is one byte, 0 or 1): GCC 12 vectorises a select on unsigned char
+// loads but not on bool loads, and this file is built to vectorise (lib/CMakeLists.txt).
 void sink_disallowed(Grid& total, const Mask& allowed) {
   double* t = total.data();
-  const bool* a = allowed.data();
+  const auto* a = reinterpret_cast<const unsigned char*>(allowed.data());
   const Eigen::Index n = total.size();
   const double sunk = -std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < n; ++k) {
     const double v = t[k];
-    t[k] = a[k] ? v : sunk;
+    t[k] = a[k] != 0 ? v : sunk;
   }
 }
 
