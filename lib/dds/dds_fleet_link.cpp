@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -86,6 +87,27 @@ void lane_qos(app::Lane lane, dds_qos_t* q) {
 
 std::string text(const char* s) { return s ? std::string(s) : std::string(); }
 
+// Addressing at the DDS level: a partition per destination, "<mission id>/<node>" ("<id>/all" for
+// broadcasts). A writer sends a sample only to the readers whose partitions match its own, so a
+// bridge's reader, in "<id>/<its node>" and "<id>/all", never receives what is meant for another
+// node: the fleet's traffic is O(N) deliveries, not O(N^2). Partitions rather than Cyclone's
+// content filters because in Cyclone DDS 0.10 a filter (dds_set_topic_filter_*) runs in the
+// reader's process, after every sample has crossed the network to every reader and been taken
+// apart there, which is the cost this removes. Mission ids and node names hold no '/', '*' or '?'
+// (lib/mission checks), so "<id>/<node>" is unambiguous and no partition is a wildcard of another
+// mission's; the monitor alone reads "<id>/*" on purpose.
+std::string partition(const std::string& mission_id, const std::string& node) { return mission_id + "/" + node; }
+
+// A partitioned publisher or subscriber.
+Entity in_partitions(dds_entity_t participant, const std::vector<std::string>& names, bool publisher) {
+  std::vector<const char*> ps;
+  for (const auto& n : names) ps.push_back(n.c_str());
+  Qos q;
+  dds_qset_partition(q.q, static_cast<uint32_t>(ps.size()), ps.data());
+  if (publisher) return Entity(dds_create_publisher(participant, q.q, nullptr), "create publisher");
+  return Entity(dds_create_subscriber(participant, q.q, nullptr), "create subscriber");
+}
+
 }  // namespace
 
 std::string localhost_config(const std::vector<std::string>& peers, const std::string& interface) {
@@ -107,21 +129,44 @@ std::string localhost_config(const std::vector<std::string>& peers, const std::s
 }
 
 struct DdsFleetLink::Impl {
+  // The writers to one destination: a publisher in its partition, a writer per lane.
+  struct Route {
+    Entity publisher;
+    std::array<Entity, 3> writers;
+  };
+
   DdsOptions opt;
   Entity participant;
-  Entity publisher, subscriber;
-  std::array<Entity, 3> topics, writers, readers;
+  Entity subscriber;
+  std::array<Entity, 3> topics, readers;
+  std::map<std::string, Route> routes;  // by destination; used by the sending thread only
   Entity waitset;
   Entity guard;
   std::thread thread;
   std::mutex mutex;
   std::vector<app::Envelope> inbox;
-  std::atomic<int64_t> sent{0}, received{0};
+  std::atomic<int64_t> sent{0}, taken{0}, received{0}, misaddressed{0};
 
+  // Defensive: the partitions already deliver only what is addressed here. Anything else (a writer
+  // of an older build in a matching partition, an envelope whose destination disagrees with its
+  // partition, this node's own name in another process) is counted and dropped.
   bool for_me(const fhdds_Envelope& e) const {
     if (opt.monitor) return true;
     const std::string dest = text(e.destination);
     return text(e.origin) != opt.node && (dest == "all" || dest == opt.node);
+  }
+
+  Route& route(const std::string& destination) {
+    auto it = routes.find(destination);
+    if (it != routes.end()) return it->second;
+    Route r;
+    r.publisher = in_partitions(participant.get(), {partition(opt.mission_id, destination)}, true);
+    for (int lane = 0; lane < 3; ++lane) {
+      Qos q;
+      lane_qos(static_cast<app::Lane>(lane), q.q);
+      r.writers[lane] = Entity(dds_create_writer(r.publisher.get(), topics[lane].get(), q.q, nullptr), "create writer");
+    }
+    return routes.emplace(destination, std::move(r)).first->second;
   }
 
   void drain(int lane) {
@@ -134,7 +179,11 @@ struct DdsFleetLink::Impl {
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;
         const auto* e = static_cast<const fhdds_Envelope*>(samples[i]);
-        if (!for_me(*e)) continue;
+        ++taken;
+        if (!for_me(*e)) {
+          ++misaddressed;
+          continue;
+        }
         app::Envelope out;
         out.origin = text(e->origin);
         out.destination = text(e->destination);
@@ -172,11 +221,11 @@ DdsFleetLink::DdsFleetLink(const DdsOptions& options) : impl_(std::make_unique<I
   }
   m.participant = Entity(dds_create_participant(static_cast<dds_domainid_t>(options.domain), nullptr, nullptr),
                          "create participant");
-  Qos pubsub;
-  const char* partition = options.mission_id.c_str();
-  dds_qset_partition(pubsub.q, 1, &partition);
-  m.publisher = Entity(dds_create_publisher(m.participant.get(), pubsub.q, nullptr), "create publisher");
-  m.subscriber = Entity(dds_create_subscriber(m.participant.get(), pubsub.q, nullptr), "create subscriber");
+  // What is addressed to this node and to everyone; the monitor hears every destination.
+  const std::vector<std::string> heard =
+      options.monitor ? std::vector<std::string>{partition(options.mission_id, "*")}
+                      : std::vector<std::string>{partition(options.mission_id, options.node), partition(options.mission_id, "all")};
+  m.subscriber = in_partitions(m.participant.get(), heard, false);
   m.waitset = Entity(dds_create_waitset(m.participant.get()), "create waitset");
   m.guard = Entity(dds_create_guardcondition(m.participant.get()), "create guard condition");
   dds_waitset_attach(m.waitset.get(), m.guard.get(), 0);
@@ -185,7 +234,6 @@ DdsFleetLink::DdsFleetLink(const DdsOptions& options) : impl_(std::make_unique<I
     lane_qos(static_cast<app::Lane>(lane), q.q);
     m.topics[lane] = Entity(dds_create_topic(m.participant.get(), &fhdds_Envelope_desc, topic_name(static_cast<app::Lane>(lane)), q.q, nullptr),
                             "create topic");
-    m.writers[lane] = Entity(dds_create_writer(m.publisher.get(), m.topics[lane].get(), q.q, nullptr), "create writer");
     Qos rq;
     lane_qos(static_cast<app::Lane>(lane), rq.q);
     dds_qset_ignorelocal(rq.q, DDS_IGNORELOCAL_PARTICIPANT);
@@ -194,6 +242,10 @@ DdsFleetLink::DdsFleetLink(const DdsOptions& options) : impl_(std::make_unique<I
     if (rc < 0) throw std::runtime_error(std::string("Cyclone DDS: create read condition failed: ") + dds_strretcode(rc));
     dds_waitset_attach(m.waitset.get(), rc, lane + 1);
   }
+  // The known destinations' writers now, so that they are discovered before the first write (a
+  // writer made at its first write would lose that write to a reader not matched yet).
+  if (!options.monitor)
+    for (const auto& d : options.destinations) m.route(d);
   m.thread = std::thread([&m] { m.run(); });
 }
 
@@ -214,7 +266,7 @@ void DdsFleetLink::send(const app::Envelope& e) {
   msg.payload._maximum = msg.payload._length;
   msg.payload._release = false;
   const int lane = static_cast<int>(e.lane);
-  if (dds_write(impl_->writers[lane].get(), &msg) >= 0) ++impl_->sent;
+  if (dds_write(impl_->route(e.destination).writers[lane].get(), &msg) >= 0) ++impl_->sent;
 }
 
 std::vector<app::Envelope> DdsFleetLink::receive() {
@@ -224,9 +276,18 @@ std::vector<app::Envelope> DdsFleetLink::receive() {
   return out;
 }
 
+DdsLinkCounts DdsFleetLink::counts() const {
+  return {impl_->sent.load(), impl_->taken.load(), impl_->received.load(), impl_->misaddressed.load()};
+}
+
 std::string DdsFleetLink::describe() const {
-  return "Cyclone DDS domain " + std::to_string(impl_->opt.domain) + ", partition " + impl_->opt.mission_id + ": " +
-         std::to_string(impl_->sent.load()) + " sent, " + std::to_string(impl_->received.load()) + " received";
+  const Impl& m = *impl_;
+  const std::string where = m.opt.monitor ? partition(m.opt.mission_id, "*")
+                                          : partition(m.opt.mission_id, m.opt.node) + " + " + partition(m.opt.mission_id, "all");
+  std::string s = "Cyclone DDS domain " + std::to_string(m.opt.domain) + ", partitions " + where + ": " +
+                  std::to_string(m.sent.load()) + " sent, " + std::to_string(m.received.load()) + " received";
+  if (m.misaddressed.load() > 0) s += ", " + std::to_string(m.misaddressed.load()) + " misaddressed (dropped)";
+  return s;
 }
 
 namespace {
@@ -235,6 +296,13 @@ DdsOptions mission_options(const mission::Mission& m, const std::string& node) {
   o.domain = m.dds_domain;
   o.mission_id = m.id;
   o.node = node;
+  // Where this group sends: a vessel only to the shoreside; the shoreside to every vessel and all.
+  if (node == "shoreside") {
+    o.destinations.push_back("all");
+    for (const auto& v : m.vessels) o.destinations.push_back(v.name);
+  } else {
+    o.destinations.push_back("shoreside");
+  }
   std::vector<std::string> peers;
   std::stringstream ss(m.dds_peers);
   std::string p;

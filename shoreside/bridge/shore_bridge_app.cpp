@@ -32,14 +32,28 @@ void ShoreBridgeApp::send(const std::string& to, const std::string& channel, app
   ++out_;
 }
 
+void ShoreBridgeApp::relay(const fhmsg::relayed_report_t& r) {
+  if (!link_ || r.to.empty()) return;
+  // One encoding and one envelope for all of the report's destinations: only the address changes
+  // between the writes (each to that vessel's partition), so the bytes are neither re-encoded nor
+  // copied per vessel.
+  app::Envelope e;
+  e.origin = "shoreside";
+  e.channel = "NODE_REPORT";
+  e.lane = app::Lane::reports;
+  e.payload = encode(r.report);
+  for (const auto& to : r.to) {
+    e.destination = to;
+    link_->send(e);
+    ++out_;
+  }
+}
+
 void ShoreBridgeApp::on_attach(app::Bus& bus) {
   bus.subscribe<fhmsg::command_t>("COMMAND", [this](const fhmsg::command_t& c) {
     send(c.target.empty() ? "all" : c.target, "COMMAND", app::Lane::commands, encode(c));
   });
-  bus.subscribe<fhmsg::relayed_report_t>("NODE_REPORT_RELAY", [this](const fhmsg::relayed_report_t& r) {
-    const std::vector<uint8_t> report = encode(r.report);
-    for (const auto& to : r.to) send(to, "NODE_REPORT", app::Lane::reports, report);
-  });
+  bus.subscribe<fhmsg::relayed_report_t>("NODE_REPORT_RELAY", [this](const fhmsg::relayed_report_t& r) { relay(r); });
 }
 
 void ShoreBridgeApp::iterate(double) {

@@ -3,6 +3,8 @@
 // Vessel reports, acknowledgements and status arrive as NODE_REPORT, COMMAND_ACK and APPCAST on
 // the shoreside bus; COMMAND goes out to its target; NODE_REPORT_RELAY goes to the vessels it names.
 
+#include <fhmsg/relayed_report_t.hpp>
+
 #include "app/app.hpp"
 #include "mission/fields.hpp"
 
@@ -36,6 +38,7 @@ class ShoreBridgeApp : public app::App {
 
  private:
   void send(const std::string& to, const std::string& channel, app::Lane lane, std::vector<uint8_t> payload);
+  void relay(const fhmsg::relayed_report_t& r);
 
   ShoreBridgeConfig config_;
   std::string mission_id_;

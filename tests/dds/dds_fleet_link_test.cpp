@@ -90,6 +90,101 @@ TEST(DdsFleetLink, TwoMissionsNeverMix) {
   EXPECT_TRUE(shore2.receive().empty());
 }
 
+// Sends `e` from `from` until `to` has received `want` envelopes, then waits for stragglers, so
+// that what other readers took (DdsLinkCounts::taken) is final.
+void deliver(DdsFleetLink& from, DdsFleetLink& to, const app::Envelope& e, size_t want) {
+  ASSERT_GE(exchange(from, to, e, want).size(), want);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+}
+
+// At the DDS level, not only after the defensive for_me check: a reader takes no sample addressed
+// to another node (partitions per destination), in either direction.
+TEST(DdsFleetLink, AReaderTakesNothingAddressedToAnotherNode) {
+  const std::string m = unique_mission("take");
+  DdsFleetLink shore(opts(m, "shoreside"));
+  DdsFleetLink abe(opts(m, "abe"));
+  DdsFleetLink ben(opts(m, "ben"));
+  deliver(shore, ben, envelope("shoreside", "ben", app::Lane::reports, 4), 20);
+  deliver(shore, ben, envelope("shoreside", "ben", app::Lane::commands, 5), 20);
+  deliver(ben, shore, envelope("ben", "shoreside", app::Lane::reports, 6), 20);
+  EXPECT_EQ(abe.counts().taken, 0) << "abe's reader took envelopes meant for ben or the shoreside";
+  EXPECT_TRUE(abe.receive().empty());
+  EXPECT_EQ(ben.counts().taken, ben.counts().received) << "ben took envelopes meant for the shoreside";
+  EXPECT_EQ(ben.counts().misaddressed, 0);
+  EXPECT_EQ(shore.counts().misaddressed, 0);
+  EXPECT_GE(shore.counts().received, 20);
+}
+
+TEST(DdsFleetLink, ABroadcastReachesEveryNode) {
+  const std::string m = unique_mission("bcast");
+  DdsFleetLink shore(opts(m, "shoreside"));
+  DdsFleetLink abe(opts(m, "abe"));
+  DdsFleetLink ben(opts(m, "ben"));
+  // Both readers must be matched before the count: wait until each has one, then send 10 more.
+  ASSERT_FALSE(exchange(shore, abe, envelope("shoreside", "all", app::Lane::commands, 1)).empty());
+  ASSERT_FALSE(exchange(shore, ben, envelope("shoreside", "all", app::Lane::commands, 1)).empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  abe.receive();
+  ben.receive();
+  const int64_t abe0 = abe.counts().received, ben0 = ben.counts().received;
+  for (int i = 0; i < 10; ++i) shore.send(envelope("shoreside", "all", app::Lane::commands, 2));  // reliable
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while ((abe.counts().received < abe0 + 10 || ben.counts().received < ben0 + 10) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(abe.counts().received, abe0 + 10);
+  EXPECT_EQ(ben.counts().received, ben0 + 10);
+}
+
+TEST(DdsFleetLink, TwoMissionsOnOneDomainStayApartAtTheDdsLevel) {
+  const std::string m1 = unique_mission("apart1"), m2 = unique_mission("apart2");
+  DdsFleetLink shore1(opts(m1, "shoreside"));
+  DdsFleetLink abe1(opts(m1, "abe"));
+  DdsFleetLink shore2(opts(m2, "shoreside"));
+  DdsFleetLink abe2(opts(m2, "abe"));  // the same vessel name in the other mission
+  DdsOptions mo = opts(m2, "monitor");
+  mo.monitor = true;
+  DdsFleetLink monitor2(mo);
+  deliver(shore1, abe1, envelope("shoreside", "abe", app::Lane::commands, 1), 10);
+  deliver(shore1, abe1, envelope("shoreside", "all", app::Lane::commands, 2), 10);
+  deliver(abe1, shore1, envelope("abe", "shoreside", app::Lane::reports, 3), 10);
+  EXPECT_EQ(abe2.counts().taken, 0);
+  EXPECT_EQ(shore2.counts().taken, 0);
+  EXPECT_EQ(monitor2.counts().taken, 0) << "the monitor of mission 2 heard mission 1";
+}
+
+TEST(DdsFleetLink, TheMonitorHearsEveryDestinationOfItsMission) {
+  const std::string m = unique_mission("mon");
+  DdsFleetLink shore(opts(m, "shoreside"));
+  DdsFleetLink abe(opts(m, "abe"));
+  DdsOptions mo = opts(m, "monitor");
+  mo.monitor = true;
+  DdsFleetLink monitor(mo);
+  const auto to_abe = exchange(shore, monitor, envelope("shoreside", "abe", app::Lane::commands, 1));
+  ASSERT_FALSE(to_abe.empty());
+  EXPECT_EQ(to_abe[0].destination, "abe");
+  const auto to_shore = exchange(abe, monitor, envelope("abe", "shoreside", app::Lane::reports, 2));
+  ASSERT_FALSE(to_shore.empty());
+  EXPECT_EQ(to_shore[0].origin, "abe");
+}
+
+// The defensive check behind the partitions: a second link of one node name (a vessel launched
+// twice) takes the other's broadcasts, and they are counted as misaddressed, not delivered.
+TEST(DdsFleetLink, WhatReachesTheWrongNodeIsCountedAndDropped) {
+  const std::string m = unique_mission("mis");
+  DdsFleetLink shore(opts(m, "shoreside"));
+  DdsFleetLink abe(opts(m, "abe"));
+  DdsFleetLink twin(opts(m, "abe"));
+  deliver(abe, shore, envelope("abe", "shoreside", app::Lane::reports, 1), 1);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (twin.counts().misaddressed == 0 && std::chrono::steady_clock::now() < deadline) {
+    abe.send(envelope("abe", "all", app::Lane::commands, 2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_GT(twin.counts().misaddressed, 0);
+  EXPECT_TRUE(twin.receive().empty());
+  EXPECT_NE(twin.describe().find("misaddressed"), std::string::npos) << twin.describe();
+}
+
 TEST(DdsFleetLink, LateJoinerGetsMissionInformation) {
   const std::string m = unique_mission("late");
   DdsFleetLink shore(opts(m, "shoreside"));
