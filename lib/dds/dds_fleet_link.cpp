@@ -90,7 +90,7 @@ std::string text(const char* s) { return s ? std::string(s) : std::string(); }
 // Addressing at the DDS level: a partition per destination, "<mission id>/<node>" ("<id>/all" for
 // broadcasts). A writer sends a sample only to the readers whose partitions match its own, so a
 // bridge's reader, in "<id>/<its node>" and "<id>/all", never receives what is meant for another
-// node: the fleet's traffic is O(N) deliveries, not O(N^2). Partitions rather than Cyclone's
+// node: each envelope reaches the one bridge it is for, not all N + 1 of the fleet. Partitions rather than Cyclone's
 // content filters because in Cyclone DDS 0.10 a filter (dds_set_topic_filter_*) runs in the
 // reader's process, after every sample has crossed the network to every reader and been taken
 // apart there, which is the cost this removes. Mission ids and node names hold no '/', '*' or '?'
@@ -152,8 +152,9 @@ struct DdsFleetLink::Impl {
   // partition, this node's own name in another process) is counted and dropped.
   bool for_me(const fhdds_Envelope& e) const {
     if (opt.monitor) return true;
-    const std::string dest = text(e.destination);
-    return text(e.origin) != opt.node && (dest == "all" || dest == opt.node);
+    // Compared in place: no string is built for a sample that is dropped.
+    const auto is = [](const char* s, const char* v) { return s && std::strcmp(s, v) == 0; };
+    return !is(e.origin, opt.node.c_str()) && (is(e.destination, "all") || is(e.destination, opt.node.c_str()));
   }
 
   Route& route(const std::string& destination) {
