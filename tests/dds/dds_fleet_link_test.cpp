@@ -120,19 +120,26 @@ TEST(DdsFleetLink, ABroadcastReachesEveryNode) {
   DdsFleetLink shore(opts(m, "shoreside"));
   DdsFleetLink abe(opts(m, "abe"));
   DdsFleetLink ben(opts(m, "ben"));
-  // Both readers must be matched before the count: wait until each has one, then send 10 more.
+  // Both readers must be matched before the count: wait until each has one, then send 10 more,
+  // told apart from the first ones by their payload.
   ASSERT_FALSE(exchange(shore, abe, envelope("shoreside", "all", app::Lane::commands, 1)).empty());
   ASSERT_FALSE(exchange(shore, ben, envelope("shoreside", "all", app::Lane::commands, 1)).empty());
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  abe.receive();
-  ben.receive();
-  const int64_t abe0 = abe.counts().received, ben0 = ben.counts().received;
   for (int i = 0; i < 10; ++i) shore.send(envelope("shoreside", "all", app::Lane::commands, 2));  // reliable
+  int at_abe = 0, at_ben = 0;
+  const auto count = [](DdsFleetLink& link, int& n) {
+    for (const auto& e : link.receive()) n += e.payload[0] == 2 ? 1 : 0;
+  };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while ((abe.counts().received < abe0 + 10 || ben.counts().received < ben0 + 10) && std::chrono::steady_clock::now() < deadline)
+  while ((at_abe < 10 || at_ben < 10) && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(abe.counts().received, abe0 + 10);
-  EXPECT_EQ(ben.counts().received, ben0 + 10);
+    count(abe, at_abe);
+    count(ben, at_ben);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  count(abe, at_abe);
+  count(ben, at_ben);
+  EXPECT_EQ(at_abe, 10);
+  EXPECT_EQ(at_ben, 10);
 }
 
 TEST(DdsFleetLink, TwoMissionsOnOneDomainStayApartAtTheDdsLevel) {
