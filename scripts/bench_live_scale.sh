@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The largest live fleet at warp 1 (issue 18 item 4): for each N a generated traffic mission
-# (`forehand mission traffic --vessels N`, 5 processes per vessel, plus the shoreside group) is
-# launched at warp 1 in a network namespace of its own for SECONDS mission seconds; per N it prints
+# (`forehand mission traffic --vessels N`: sim, pid, helm and bridge per vessel, a density app on
+# ownship, plus the shoreside group) is launched at warp 1 in a network namespace of its own for
+# SECONDS mission seconds; per N it prints
 # the worst ratio of any app's measured to configured rate (summary.json), the processes, CPU in
 # cores, and the summed and largest peak RSS. The largest N whose worst ratio stays >= 0.95 is the
 # figure. Printed, not asserted.

@@ -13,6 +13,11 @@ cd "$(dirname "$0")/.."
 ROOT=$PWD
 BIN="${FOREHAND_BIN:-$ROOT/build/bin}"
 RUNS="${FOREHAND_RUNS:-runs}"
+case "${1:-}" in
+  -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
+  ""|--check) ;;
+  *) echo "readme_samples.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+esac
 check=0; [ "${1:-}" = --check ] && check=1
 [ -x "$BIN/forehand" ] || scripts/setup.sh apps
 mkdir -p "$RUNS"
