@@ -90,10 +90,10 @@ std::string text(const char* s) { return s ? std::string(s) : std::string(); }
 // Addressing at the DDS level: a partition per destination, "<mission id>/<node>" ("<id>/all" for
 // broadcasts). A writer sends a sample only to the readers whose partitions match its own, so a
 // bridge's reader, in "<id>/<its node>" and "<id>/all", never receives what is meant for another
-// node: each envelope reaches the one bridge it is for, not all N + 1 of the fleet. Partitions rather than Cyclone's
-// content filters because in Cyclone DDS 0.10 a filter (dds_set_topic_filter_*) runs in the
-// reader's process, after every sample has crossed the network to every reader and been taken
-// apart there, which is the cost this removes. Mission ids and node names hold no '/', '*' or '?'
+// node: each envelope reaches the one bridge it is for, not all N + 1 of the fleet. Partitions
+// rather than Cyclone's content filters because in Cyclone DDS 0.10 a filter
+// (dds_set_topic_filter_*) runs in the reader's process, after every sample has crossed the
+// network to every reader and been taken apart there, which is the cost this removes. Mission ids and node names hold no '/', '*' or '?'
 // (lib/mission checks), so "<id>/<node>" is unambiguous and no partition is a wildcard of another
 // mission's; the monitor alone reads "<id>/*" on purpose.
 std::string partition(const std::string& mission_id, const std::string& node) { return mission_id + "/" + node; }
