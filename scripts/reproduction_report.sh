@@ -2,7 +2,7 @@
 # All six thesis batches and one report (Markdown + the batches' SVG plots), issue 14 item 4.
 #   scripts/reproduction_report.sh [RUNS_PER_GROUP] [DIR]
 # RUNS_PER_GROUP: at most this many runs per group (default: every run of each batch, 324 runs in
-# all - about 14 minutes on an idle 2-core machine); DIR (default batches/reproduction) gets batch1 .. batch6 and
+# all - about 7 minutes on an idle 2-core machine); DIR (default batches/reproduction) gets batch1 .. batch6 and
 # report.md. A finished batch in DIR is reused (forehand batch resumes), so a killed report goes on.
 set -euo pipefail
 cd "$(dirname "$0")/.."
